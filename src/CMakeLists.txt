@@ -1,0 +1,38 @@
+# The library in three layers (core ← physics ← io) and the thin command line.
+add_library(wavesph_core
+  core/cell_index.cpp
+  core/integrators.cpp
+  core/particles.cpp
+  core/radix_sort.cpp
+  core/stepper.cpp)
+target_include_directories(wavesph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wavesph_core PUBLIC OpenMP::OpenMP_CXX)
+
+add_library(wavesph_physics
+  physics/diagnostics.cpp
+  physics/solver_registry.cpp)
+target_link_libraries(wavesph_physics PUBLIC wavesph_core Eigen3::Eigen fmt::fmt)
+
+add_library(wavesph_io
+  io/case_file.cpp
+  io/csv_series.cpp
+  io/geometry.cpp
+  io/hdf5_snapshot.cpp
+  io/progress.cpp
+  io/run.cpp
+  io/toml_section.cpp)
+target_link_libraries(wavesph_io PUBLIC wavesph_physics tomlplusplus::tomlplusplus fmt::fmt)
+target_include_directories(wavesph_io PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(wavesph_io PRIVATE ${HDF5_C_LIBRARIES})
+target_compile_definitions(wavesph_io PRIVATE WAVESPH_BUILD_ID="${WAVESPH_GIT_ID} ${CMAKE_BUILD_TYPE}")
+
+# The built-in demonstration case is cases/dam_break.toml, compiled in.
+set(DEMO_CASE_FILE ${PROJECT_SOURCE_DIR}/cases/dam_break.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEMO_CASE_FILE})
+file(READ ${DEMO_CASE_FILE} WAVESPH_DEMO_CASE)
+configure_file(app/demo_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/demo_case.hpp @ONLY)
+
+add_executable(wavesph app/main.cpp)
+target_include_directories(wavesph PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(wavesph PRIVATE wavesph_io CLI11::CLI11)
+set_target_properties(wavesph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,115 @@
+// The `wavesph` command line: parses, calls the library, maps failures to one line and an exit status.
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include "app/demo_case.hpp"
+#include "core/error.hpp"
+#include "io/case_file.hpp"
+#include "io/geometry.hpp"
+#include "io/run.hpp"
+
+namespace wavesph {
+namespace {
+
+Case read_case_arg(const std::string& path, const std::vector<std::string>& sets) {
+  if (path.empty()) return parse_case(kDemoCase, "<built-in demo: cases/dam_break.toml>", sets);
+  return load_case(path, sets);
+}
+
+int cmd_run(const std::string& path, std::string out, int threads, std::optional<double> end_time,
+            std::optional<std::uint64_t> max_steps, const std::vector<std::string>& sets, bool overwrite) {
+  const Case c = read_case_arg(path, sets);
+  if (end_time && !(*end_time > 0)) throw InputError("--end-time: must be > 0 [s]");
+  if (threads < 0) throw InputError("--threads: must be ≥ 1");
+  RunOptions opt;
+  opt.out_dir = out.empty() ? "runs/" + c.name : out;
+  opt.threads = threads;
+  opt.end_time = end_time;
+  opt.max_steps = max_steps;
+  opt.overwrite = overwrite || path.empty();  // the demo may be re-run
+  const RunSummary s = run_case(c, opt);
+  fmt::print("results in {}/ (series/diagnostics.csv, snapshots/particles.xdmf)\n", opt.out_dir);
+  (void)s;
+  return kExitOk;
+}
+
+int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
+  const Case c = read_case_arg(path, sets);
+  const Scene sc = build_scene(c);
+  const SphParams& p = sc.sph;
+  const double dt_cv = p.cfl * p.h / p.c0;  // sound-speed limit with the fluid at rest
+  const double steps = c.t_end / dt_cv;
+  const int evals = p.integrator == "verlet" ? 1 : 2;
+  fmt::print("case            {} ({})\n", c.name, c.file);
+  if (!c.description.empty()) fmt::print("                {}\n", c.description);
+  fmt::print("particles       {} fluid + {} wall = {}\n", sc.n_fluid, sc.n_wall, sc.n_fluid + sc.n_wall);
+  if (sc.n_near_wall) fmt::print("                ({} lattice points left empty within dx/2 of a wall)\n", sc.n_near_wall);
+  fmt::print("dx, h           {:g} m, {:.5g} m (h/dx = {:.4g})\n", p.dx, p.h, p.h / p.dx);
+  fmt::print("depth d         {:.5g} m (still-water level z = {:.5g} m)\n", p.depth, p.z_swl);
+  fmt::print("c0              {:.5g} m/s (c_s = {:g}), B = {:.5g} Pa\n", p.c0, p.sound_coef,
+             p.c0 * p.c0 * p.rho0 / 7.0);
+  fmt::print("scheme          {} kernel, {} viscosity, {} integrator, CFL {:g}{}\n", p.kernel, p.viscosity,
+             p.integrator, p.cfl, p.xsph ? ", XSPH" : "");
+  fmt::print("Shepard filter  {}\n", p.shepard.period > 0 ? fmt::format("every {} steps", p.shepard.period) : "off");
+  fmt::print("expected dt     {:.4g} s (CFL·h/c0; the run adapts it)\n", dt_cv);
+  fmt::print("time.end        {:g} s → about {:.0f} steps, {:.3g} particle-steps ({} force evaluations each)\n",
+             c.t_end, steps, steps * (sc.n_fluid + sc.n_wall), evals);
+  fmt::print("domain          [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m, {} x {} cells of {:.4g} m\n", sc.grid.x_lo,
+             sc.grid.x_hi, sc.grid.z_lo, sc.grid.z_hi, sc.grid.nx, sc.grid.nz, sc.grid.cell);
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace wavesph
+
+int main(int argc, char** argv) {
+  using namespace wavesph;
+  CLI::App app{"wavesph: SPH numerical wave flume (2-D WCSPH, OpenMP)"};
+  app.set_version_flag("--version", build_id());
+  app.require_subcommand(1);
+
+  std::string case_path, out_dir;
+  int threads = 0;
+  std::optional<double> end_time;
+  std::optional<std::uint64_t> max_steps;
+  std::vector<std::string> sets;
+  bool overwrite = false;
+
+  CLI::App* run = app.add_subcommand("run", "Run a case (without CASE: the built-in dam-break demonstration)");
+  run->add_option("CASE", case_path, "Case file (TOML)")->check(CLI::ExistingFile);
+  run->add_option("-o,--output", out_dir, "Run directory (default: runs/<case name>)");
+  run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or the cores available)");
+  run->add_option("--end-time", end_time, "Stop at this simulated time [s] instead of time.end");
+  run->add_option("--max-steps", max_steps, "Stop after this many steps");
+  run->add_option("--set", sets, "Override a case key: section.key=value (repeatable)")->take_all();
+  run->add_flag("--overwrite", overwrite, "Replace an earlier run in the run directory");
+
+  CLI::App* check = app.add_subcommand("check", "Validate a case and print what it implies, without running it");
+  check->add_option("CASE", case_path, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+  check->add_option("--set", sets, "Override a case key: section.key=value (repeatable)")->take_all();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    if (*run) return cmd_run(case_path, out_dir, threads, end_time, max_steps, sets, overwrite);
+    if (*check) return cmd_check(case_path, sets);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "wavesph: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const NumericalFailure& e) {
+    std::fprintf(stderr, "\nwavesph: run stopped: %s\n", e.what());
+    return kExitNumerical;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "wavesph: error: %s\n", e.what());
+    return kExitFailure;
+  }
+  return kExitFailure;
+}

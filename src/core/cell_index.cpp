@@ -1,0 +1,96 @@
+#include "core/cell_index.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/morton.hpp"
+
+namespace wavesph {
+
+CellGrid CellGrid::covering(double x_lo, double z_lo, double x_hi, double z_hi, double cell) {
+  CellGrid g;
+  g.x_lo = x_lo;
+  g.z_lo = z_lo;
+  g.cell = cell;
+  g.nx = std::max(1, static_cast<int>(std::ceil((x_hi - x_lo) / cell)));
+  g.nz = std::max(1, static_cast<int>(std::ceil((z_hi - z_lo) / cell)));
+  if (g.nx >= (1 << 16) || g.nz >= (1 << 16)) {
+    throw std::invalid_argument("domain too large: more than 65535 cells along one axis");
+  }
+  g.x_hi = x_lo + g.nx * cell;
+  g.z_hi = z_hi;  // the top is where particles are lost, not a cell boundary
+  return g;
+}
+
+SortResult CellIndex::sort(Particles& s, const CellGrid& grid, std::vector<std::uint32_t>* lost_ids) {
+  grid_ = grid;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+  constexpr std::uint32_t kLostKey = 0xffffffffu;  // above every Morton key of 16-bit cells
+  constexpr std::uint32_t kEscapedKey = 0xfffffffeu;
+  keys_.resize(n);
+  cell_.resize(n);
+  const double inv = 1.0 / grid.cell;
+  const int id_bits = std::max(1, static_cast<int>(std::bit_width(static_cast<std::uint64_t>(n))));
+  std::uint32_t max_id = 0;
+  for (std::ptrdiff_t i = 0; i < n; ++i) max_id = std::max(max_id, s.id[i]);
+  const int shift = std::max(id_bits, static_cast<int>(std::bit_width(max_id)));
+
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const double fx = (s.x[i] - grid.x_lo) * inv;
+    const double fz = (s.z[i] - grid.z_lo) * inv;
+    std::uint32_t key;
+    if (s.z[i] > grid.z_hi) {
+      key = kLostKey;
+    } else if (!(fx >= 0 && fz >= 0 && fx < grid.nx)) {  // also catches NaN
+      key = kEscapedKey;
+    } else {
+      const std::uint32_t cx = static_cast<std::uint32_t>(fx);
+      const std::uint32_t cz = std::min(static_cast<std::uint32_t>(fz),
+                                        static_cast<std::uint32_t>(grid.nz - 1));
+      key = morton_key(cx, cz);
+      cell_[i] = cz * grid.nx + cx;
+    }
+    keys_[i] = (static_cast<std::uint64_t>(key) << shift) | s.id[i];
+  }
+  radix_.sort(keys_, perm_);
+  s.permute(perm_);
+  // Cells of the sorted particles (the cell array was filled in input order).
+  std::vector<std::uint32_t>& cell_sorted = begin_;  // reuse as a buffer
+  cell_sorted.resize(n);
+  for (std::ptrdiff_t i = 0; i < n; ++i) cell_sorted[i] = cell_[perm_[i]];
+  cell_.swap(cell_sorted);
+
+  SortResult r;
+  std::ptrdiff_t n_keep = n;
+  while (n_keep > 0 && (keys_[n_keep - 1] >> shift) >= kEscapedKey) --n_keep;
+  for (std::ptrdiff_t i = n_keep; i < n; ++i) {
+    if ((keys_[i] >> shift) == kEscapedKey) {
+      if (r.escaped < 0) {
+        r.escaped = i;
+        r.escaped_x = s.x[i];
+        r.escaped_z = s.z[i];
+        r.escaped_id = s.id[i];
+      }
+    } else {
+      ++r.n_lost;
+      if (lost_ids) lost_ids->push_back(s.id[i]);
+    }
+  }
+  if (r.escaped >= 0) return r;  // leave the store whole for the error report
+  s.resize(static_cast<std::size_t>(n_keep));
+  cell_.resize(static_cast<std::size_t>(n_keep));
+
+  begin_.assign(grid.num_cells(), 0);
+  end_.assign(grid.num_cells(), 0);
+  for (std::ptrdiff_t i = 0; i < n_keep; ++i) {
+    const std::uint32_t c = cell_[i];
+    if (i == 0 || cell_[i - 1] != c) begin_[c] = static_cast<std::uint32_t>(i);
+    end_[c] = static_cast<std::uint32_t>(i + 1);
+  }
+  return r;
+}
+
+}  // namespace wavesph

@@ -1,0 +1,16 @@
+// The time-integration clock: everything about "where the run is" besides the particles.
+#pragma once
+
+#include <cstdint>
+
+namespace wavesph {
+
+struct Clock {
+  double t = 0;                // simulated time, kept in double precision [s]
+  std::uint64_t step = 0;      // steps taken [-]
+  double dt = 0;               // last step taken [s]
+  double dt_next = 0;          // step proposed for the next step (0 = none yet) [s]
+  std::uint64_t n_lost = 0;    // fluid particles removed after leaving through the top [-]
+};
+
+}  // namespace wavesph

@@ -1,0 +1,31 @@
+// Error types. Every failure reaches the user as one line; the exit status tells its class.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace wavesph {
+
+// A bad case file or command line: refused before any work.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The numerics failed (NaN, a particle through a wall): the run stops instead of running on.
+struct NumericalFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Writing results failed (disk full, permissions).
+struct OutputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+enum ExitStatus : int {
+  kExitOk = 0,
+  kExitFailure = 1,       // anything else (I/O, internal)
+  kExitBadInput = 2,      // case file or command line
+  kExitNumerical = 3,     // NaN, escape through a wall
+};
+
+}  // namespace wavesph

@@ -1,0 +1,73 @@
+#include "core/integrators.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace wavesph {
+
+namespace {
+constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
+}
+
+double pc_predict(Particles& s, double dt, Advection u) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+  const double half = 0.5 * dt;
+  double max_disp2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_disp2)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (s.kind[i] != kFluid) continue;
+    s.x0[i] = s.x[i];
+    s.z0[i] = s.z[i];
+    s.vx0[i] = s.vx[i];
+    s.vz0[i] = s.vz[i];
+    s.rho0[i] = s.rho[i];
+    const double dx = half * u.ux[i], dz = half * u.uz[i];
+    s.x[i] += dx;
+    s.z[i] += dz;
+    s.vx[i] += half * s.ax[i];
+    s.vz[i] += half * s.az[i];
+    s.rho[i] += half * s.drho[i];
+    max_disp2 = std::max(max_disp2, dx * dx + dz * dz);
+  }
+  return std::sqrt(max_disp2);
+}
+
+void pc_correct(Particles& s, double dt, Advection u) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (s.kind[i] != kFluid) continue;
+    s.x[i] = s.x0[i] + dt * u.ux[i];  // u at n+½ (read before v is overwritten)
+    s.z[i] = s.z0[i] + dt * u.uz[i];
+    s.vx[i] = s.vx0[i] + dt * s.ax[i];
+    s.vz[i] = s.vz0[i] + dt * s.az[i];
+    s.rho[i] = s.rho0[i] + dt * s.drho[i];
+  }
+}
+
+void verlet_step(Particles& s, double dt, bool forward, Advection u) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+  const double half_dt2 = 0.5 * dt * dt;
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (s.kind[i] != kFluid) continue;
+    s.x[i] += dt * u.ux[i] + half_dt2 * s.ax[i];
+    s.z[i] += dt * u.uz[i] + half_dt2 * s.az[i];
+    const double vx = s.vx[i], vz = s.vz[i], rho = s.rho[i];
+    if (forward) {
+      s.vx[i] = vx + dt * s.ax[i];
+      s.vz[i] = vz + dt * s.az[i];
+      s.rho[i] = rho + dt * s.drho[i];
+    } else {
+      s.vx[i] = s.vx0[i] + 2.0 * dt * s.ax[i];
+      s.vz[i] = s.vz0[i] + 2.0 * dt * s.az[i];
+      s.rho[i] = s.rho0[i] + 2.0 * dt * s.drho[i];
+    }
+    s.vx0[i] = vx;
+    s.vz0[i] = vz;
+    s.rho0[i] = rho;
+  }
+}
+
+}  // namespace wavesph

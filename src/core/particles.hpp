@@ -1,0 +1,114 @@
+// Particle store: a structure of arrays with a single field list.
+//
+// Every field is declared once in `visit_fields`; resize, permute (the Morton sort), snapshots and
+// checkpoints are all driven by that list, so adding a field is one line and no sort can forget one
+// (the pattern of Cabana's permute-all; STYLE.md "Particle store").
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace wavesph {
+
+enum class Kind : std::uint8_t { kFluid = 0, kWall = 1 };
+
+// Flags carried by each field in the list.
+enum FieldFlag : unsigned {
+  kState = 1u,    // part of the simulation state: moved by the sort, saved in checkpoints
+  kOutput = 2u,   // written to particle snapshots
+  kScratch = 4u,  // recomputed before every use: resized, never permuted
+};
+
+struct Particles {
+  // Identity.
+  std::vector<std::uint32_t> id;   // stable particle id [-]
+  std::vector<std::uint8_t> kind;  // Kind [-]
+  // State.
+  std::vector<double> x, z;        // position [m]
+  std::vector<double> vx, vz;      // velocity [m/s]
+  std::vector<double> rho;         // density [kg/m^3] (fluid only)
+  std::vector<double> m;           // mass [kg]
+  // Integrator history: state at the start of the step (predictor-corrector) or at the previous step
+  // (Verlet: only vx0, vz0, rho0 are used).
+  std::vector<double> x0, z0;      // [m]
+  std::vector<double> vx0, vz0;    // [m/s]
+  std::vector<double> rho0;        // [kg/m^3]
+  // Sub-particle-scale stress of the last force evaluation (lagged one stage, DESIGN.md §2).
+  std::vector<double> tau_xx, tau_xz, tau_zz;  // [Pa]
+  // Wall geometry (wall particles only).
+  std::vector<double> nx, nz;      // unit normal pointing into the fluid [-]
+  std::vector<double> wall_db;     // wall particle spacing Δb [m]
+  std::vector<double> wall_eps_z;  // depth factor ε(z) of the repulsive force [-]
+  // Derived quantities and rates, recomputed in every force evaluation.
+  std::vector<double> p;           // pressure [Pa]
+  std::vector<double> c;           // sound speed [m/s]
+  std::vector<double> ax, az;      // acceleration [m/s^2]
+  std::vector<double> drho;        // density rate [kg/m^3/s]
+  std::vector<double> ux, uz;      // advection velocity dr/dt (XSPH-corrected when on) [m/s]
+  std::vector<double> tau_new_xx, tau_new_xz, tau_new_zz;  // SPS stress being computed [Pa]
+  std::vector<double> mu_max;      // max_b |h v_ab·r_ab/(r_ab²+η²)| for the time step [m/s]
+
+  std::size_t size() const { return id.size(); }
+
+  // The single field list. `visit(name, vector, flags)`.
+  template <class Visit>
+  void for_each_field(Visit&& visit) {
+    visit_fields(*this, visit);
+  }
+  template <class Visit>
+  void for_each_field(Visit&& visit) const {
+    visit_fields(*this, visit);
+  }
+
+  void resize(std::size_t n);
+  // Reorders every non-scratch field: new[i] = old[perm[i]].
+  void permute(std::span<const std::uint32_t> perm);
+  // Appends one particle with every field zero but the ones given.
+  std::size_t push(Kind k, double x_, double z_, double mass, double density);
+
+ private:
+  template <class Self, class Visit>
+  static void visit_fields(Self& s, Visit& v) {
+    v("id", s.id, kState | kOutput);
+    v("kind", s.kind, kState | kOutput);
+    v("x", s.x, kState | kOutput);
+    v("z", s.z, kState | kOutput);
+    v("vx", s.vx, kState | kOutput);
+    v("vz", s.vz, kState | kOutput);
+    v("rho", s.rho, kState | kOutput);
+    v("m", s.m, kState | kOutput);
+    v("x0", s.x0, kState);
+    v("z0", s.z0, kState);
+    v("vx0", s.vx0, kState);
+    v("vz0", s.vz0, kState);
+    v("rho0", s.rho0, kState);
+    v("tau_xx", s.tau_xx, kState);
+    v("tau_xz", s.tau_xz, kState);
+    v("tau_zz", s.tau_zz, kState);
+    v("nx", s.nx, kState);
+    v("nz", s.nz, kState);
+    v("wall_db", s.wall_db, kState);
+    v("wall_eps_z", s.wall_eps_z, kState);
+    v("p", s.p, kScratch | kOutput);
+    v("c", s.c, kScratch);
+    v("ax", s.ax, kScratch);
+    v("az", s.az, kScratch);
+    v("drho", s.drho, kScratch);
+    v("ux", s.ux, kScratch);
+    v("uz", s.uz, kScratch);
+    v("tau_new_xx", s.tau_new_xx, kScratch);
+    v("tau_new_xz", s.tau_new_xz, kScratch);
+    v("tau_new_zz", s.tau_new_zz, kScratch);
+    v("mu_max", s.mu_max, kScratch);
+  }
+
+  // Reusable buffers for permute (one per element type).
+  std::vector<double> buf_d_;
+  std::vector<std::uint32_t> buf_u32_;
+  std::vector<std::uint8_t> buf_u8_;
+};
+
+}  // namespace wavesph

@@ -1,0 +1,35 @@
+// What the time loop drives: one step of some scheme on some particles.
+#pragma once
+
+#include <string>
+
+#include "core/clock.hpp"
+#include "core/particles.hpp"
+
+namespace wavesph {
+
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  // Advances the particles by one step of at most dt_max and updates the clock. Throws
+  // NumericalFailure when the state goes bad (NaN, a particle through a wall).
+  virtual void step(Clock& clock, double dt_max) = 0;
+  virtual Particles& particles() = 0;
+  virtual const Particles& particles() const = 0;
+  // The compiled policies, e.g. "quadratic / laminar_sps / predictor_corrector".
+  virtual std::string describe() const = 0;
+};
+
+// Hooks the loop calls after every step; the I/O side implements them.
+class StepObserver {
+ public:
+  virtual ~StepObserver() = default;
+  virtual void after_step(const Clock& clock) = 0;
+  virtual bool stop_requested() { return false; }
+};
+
+// Steps until clock.t reaches t_end (the last step is shortened to land on it) or the observer asks
+// to stop.
+void run_time_loop(Stepper& stepper, Clock& clock, double t_end, StepObserver& observer);
+
+}  // namespace wavesph

@@ -1,0 +1,214 @@
+#include "io/case_file.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "physics/solver_registry.hpp"
+
+namespace wavesph {
+
+namespace {
+
+constexpr std::string_view kFilterNames[] = {"shepard", "none"};
+constexpr std::string_view kShapeNames[] = {"rectangle", "polygon", "below_level"};
+
+void read_case_section(TomlSection sec, Case& c) {
+  const std::string stem = [&] {
+    std::string f = c.file;
+    const std::size_t slash = f.find_last_of('/');
+    if (slash != std::string::npos) f = f.substr(slash + 1);
+    const std::size_t dot = f.rfind('.');
+    return dot == std::string::npos ? f : f.substr(0, dot);
+  }();
+  c.name = sec.text("name", stem);
+  sec.check(!c.name.empty() && c.name.find('/') == std::string::npos, "name",
+            "must be a non-empty name without '/'");
+  c.description = sec.text("description", "");
+  sec.finish();
+}
+
+void read_fluid(TomlSection sec, Case& c) {
+  c.sph.rho0 = sec.real("density", 1000.0);
+  sec.check(c.sph.rho0 > 0, "density", "must be > 0 [kg/m^3]");
+  c.gravity = sec.real("gravity", 9.81);
+  sec.check(c.gravity > 0, "gravity", "must be > 0 [m/s^2] (it points down, along −z)");
+  c.sph.g = -c.gravity;
+  c.sph.nu0 = sec.real("kinematic_viscosity", 1e-6);
+  sec.check(c.sph.nu0 >= 0, "kinematic_viscosity", "must be ≥ 0 [m^2/s]");
+  c.sph.sound_coef = sec.real("sound_speed_coefficient", 16.0);
+  sec.check(c.sph.sound_coef >= 1, "sound_speed_coefficient",
+            "must be ≥ 1 (c0 = c_s·√(g·d); weak compressibility needs c_s ≳ 10)");
+  sec.finish();
+}
+
+void read_resolution(TomlSection sec, Case& c) {
+  c.sph.dx = sec.real("dx");
+  sec.check(c.sph.dx > 0, "dx", "must be > 0 [m]");
+  c.h_coefficient = sec.real("h_coefficient", 0.92);
+  sec.check(c.h_coefficient >= 0.5 && c.h_coefficient <= 2.0, "h_coefficient",
+            "must be in [0.5, 2] (h = c_h·√(dx² + dz²))");
+  c.sph.h = c.h_coefficient * std::sqrt(2.0) * c.sph.dx;
+  c.wall_spacing = sec.real("wall_spacing", c.sph.dx);
+  sec.check(c.wall_spacing > 0 && c.wall_spacing <= c.sph.h, "wall_spacing",
+            "must be > 0 and ≤ h (walls with gaps wider than h leak) [m]");
+  sec.finish();
+}
+
+void read_numerics(TomlSection sec, Case& c) {
+  SphParams& p = c.sph;
+  p.kernel = sec.choice("kernel", kKernelNames, "quadratic");
+  p.viscosity = sec.choice("viscosity", kViscosityNames, "laminar_sps");
+  p.alpha = sec.real("artificial_alpha", 0.01);
+  sec.check(p.alpha >= 0 && p.alpha <= 1, "artificial_alpha", "must be in [0, 1]");
+  p.sps_cs = sec.real("sps_smagorinsky", 0.12);
+  sec.check(p.sps_cs >= 0 && p.sps_cs <= 1, "sps_smagorinsky", "must be in [0, 1]");
+  p.sps_ci = sec.real("sps_isotropic", 0.0066);
+  sec.check(p.sps_ci >= 0 && p.sps_ci <= 1, "sps_isotropic", "must be in [0, 1]");
+  p.wall_nu = sec.real("wall_viscosity", 1e-5);
+  sec.check(p.wall_nu >= 0, "wall_viscosity", "must be ≥ 0 [m^2/s] (0 = off)");
+  p.integrator = sec.choice("integrator", kIntegratorNames, "predictor_corrector");
+  p.verlet_reset = static_cast<int>(sec.integer("verlet_reset_interval", 50));
+  sec.check(p.verlet_reset >= 1, "verlet_reset_interval", "must be ≥ 1 [steps]");
+  p.cfl = sec.real("cfl", 0.2);
+  sec.check(p.cfl > 0 && p.cfl <= 1, "cfl", "must be in (0, 1]");
+  p.xsph = sec.flag("xsph", false);
+  p.xsph_eps = sec.real("xsph_epsilon", 0.5);
+  sec.check(p.xsph_eps >= 0 && p.xsph_eps <= 1, "xsph_epsilon", "must be in [0, 1]");
+
+  TomlSection f = sec.table("filter");
+  const std::string type = f.choice("type", kFilterNames, "shepard");
+  const std::int64_t period = f.integer("period", 30);
+  f.check(period >= 1, "period", "must be ≥ 1 [steps]");
+  p.shepard.period = type == "none" ? 0 : static_cast<int>(period);
+  if (auto v = f.optional_real("x_min")) p.shepard.x_min = *v;
+  if (auto v = f.optional_real("x_max")) p.shepard.x_max = *v;
+  if (auto v = f.optional_real("z_min")) p.shepard.z_min = *v;
+  if (auto v = f.optional_real("z_max")) p.shepard.z_max = *v;
+  f.check(p.shepard.x_min < p.shepard.x_max, "x_max", "must be above x_min");
+  f.check(p.shepard.z_min < p.shepard.z_max, "z_max", "must be above z_min");
+  f.finish();
+  sec.finish();
+}
+
+void read_polyline(TomlSection& sec, std::vector<Point>& pts, bool closed, std::string_view key) {
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const double len = std::hypot(pts[i][0] - pts[i - 1][0], pts[i][1] - pts[i - 1][1]);
+    if (len <= 0) sec.fail(key, fmt::format("points {} and {} coincide (zero-length segment)", i, i + 1));
+  }
+  if (closed) {
+    const Point& a = pts.front();
+    const Point& b = pts.back();
+    if (a != b) {
+      sec.fail(key, fmt::format("is closed but does not close: it ends at [{}, {}], not at its first "
+                                "point [{}, {}]", b[0], b[1], a[0], a[1]));
+    }
+    if (pts.size() < 4) sec.fail(key, "a closed polyline needs at least 3 distinct points");
+  }
+}
+
+void read_geometry(TomlSection sec, Case& c) {
+  auto headroom = sec.optional_real("headroom");
+  for (TomlSection w : sec.tables("wall", true)) {
+    WallSpec spec;
+    spec.name = w.text("name", fmt::format("wall{}", c.walls.size() + 1));
+    spec.closed = w.flag("closed", false);
+    spec.points = w.points("points", 2);
+    read_polyline(w, spec.points, spec.closed, "points");
+    spec.where = w.where();
+    w.finish();
+    c.walls.push_back(std::move(spec));
+  }
+  for (TomlSection f : sec.tables("fluid", true)) {
+    FluidSpec spec;
+    spec.where = f.where();
+    spec.path = f.path();
+    const std::string shape = f.choice("shape", kShapeNames);
+    if (shape == "rectangle") {
+      spec.shape = FluidSpec::Shape::kRectangle;
+      spec.min = f.point("min");
+      spec.max = f.point("max");
+      f.check(spec.max[0] > spec.min[0] && spec.max[1] > spec.min[1], "max", "must be above and right of min");
+    } else if (shape == "polygon") {
+      spec.shape = FluidSpec::Shape::kPolygon;
+      spec.points = f.points("points", 4);
+      read_polyline(f, spec.points, true, "points");
+    } else {
+      spec.shape = FluidSpec::Shape::kBelowLevel;
+      spec.level = f.real("level");
+      if (auto v = f.optional_real("x_min")) spec.x_min = *v;
+      if (auto v = f.optional_real("x_max")) spec.x_max = *v;
+      f.check(spec.x_min < spec.x_max, "x_max", "must be above x_min");
+    }
+    f.finish();
+    c.fluids.push_back(std::move(spec));
+  }
+  double z_lo = 1e300, z_hi = -1e300;
+  for (const WallSpec& w : c.walls) {
+    for (const Point& p : w.points) {
+      z_lo = std::min(z_lo, p[1]);
+      z_hi = std::max(z_hi, p[1]);
+    }
+  }
+  c.headroom = headroom ? *headroom : (z_hi - z_lo);
+  if (!headroom) sec.real("headroom", c.headroom);  // record the default in the resolved case
+  sec.check(c.headroom >= 0, "headroom", "must be ≥ 0 [m]");
+  sec.finish();
+}
+
+void read_output(TomlSection sec, Case& c) {
+  c.snapshot_interval = sec.real("snapshot_interval", 0.0);
+  sec.check(c.snapshot_interval >= 0, "snapshot_interval", "must be ≥ 0 [s] (0 = no snapshots)");
+  c.series_interval = sec.real("series_interval", 0.01);
+  sec.check(c.series_interval > 0, "series_interval", "must be > 0 [s]");
+  sec.finish();
+}
+
+void read_time(TomlSection sec, Case& c) {
+  c.t_end = sec.real("end");
+  sec.check(c.t_end > 0, "end", "must be > 0 [s]");
+  sec.finish();
+}
+
+}  // namespace
+
+Case parse_case(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+  Case c;
+  c.file = file;
+  try {
+    c.resolved = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    const auto& src = e.source();
+    throw InputError(fmt::format("{}:{}:{}: {}", file, src.begin.line, src.begin.column, e.description()));
+  }
+  for (const std::string& o : overrides) apply_override(c.resolved, o);
+  TomlSection root(c.resolved, "", file);
+  read_case_section(root.table("case"), c);
+  read_fluid(root.table("fluid"), c);
+  read_resolution(root.table("resolution", true), c);
+  read_numerics(root.table("numerics"), c);
+  read_geometry(root.table("geometry", true), c);
+  read_output(root.table("output"), c);
+  read_time(root.table("time", true), c);
+  root.finish();
+  return c;
+}
+
+Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot open the case file", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_case(ss.str(), path, overrides);
+}
+
+std::string resolved_toml(const Case& c) {
+  std::stringstream ss;
+  ss << "# Fully resolved case (every default filled in), written by wavesph from " << c.file << "\n";
+  ss << c.resolved << "\n";
+  return ss.str();
+}
+
+}  // namespace wavesph

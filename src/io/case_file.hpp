@@ -1,0 +1,58 @@
+// A case file (TOML) read into a validated Case. Every key is checked (unknown, missing, wrong type,
+// out of range) before any work, and every default is filled in so that `resolved` is the complete case
+// written into the run directory. The keys are documented in cases/README.md.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "io/toml_section.hpp"
+#include "physics/sph_params.hpp"
+
+namespace wavesph {
+
+struct WallSpec {
+  std::string name;
+  std::vector<Point> points;  // fluid on the left of the direction of travel
+  bool closed = false;        // the last point repeats the first: a closed block
+  std::string where;          // "FILE:LINE" of its table, for errors
+};
+
+struct FluidSpec {
+  enum class Shape { kRectangle, kPolygon, kBelowLevel } shape = Shape::kRectangle;
+  Point min{}, max{};               // rectangle [m]
+  std::vector<Point> points;        // polygon, closed (last point = first) [m]
+  double level = 0;                 // below_level: still-water level [m]
+  double x_min = -1e300, x_max = 1e300;  // below_level: optional horizontal bounds [m]
+  std::string where;
+  std::string path;                 // "geometry.fluid[i]"
+};
+
+struct Case {
+  std::string file;         // where it was read from
+  std::string name;
+  std::string description;
+  SphParams sph;            // c0, depth and z_swl are filled in by the geometry builder
+  double h_coefficient = 0.92;  // c_h [-]
+  double wall_spacing = 0;  // Δb [m]
+  double gravity = 9.81;    // |g| [m/s^2]
+  std::vector<WallSpec> walls;
+  std::vector<FluidSpec> fluids;
+  double headroom = 0;      // height of the domain above the walls before particles are lost [m]
+  double t_end = 0;         // [s]
+  double snapshot_interval = 0;  // [s], 0 = none
+  double series_interval = 0;    // [s]
+  toml::table resolved;     // the case with every default filled in
+};
+
+// Parses `text` (named `file` in errors), applies the overrides ("section.key=value") and validates.
+Case parse_case(const std::string& text, const std::string& file,
+                const std::vector<std::string>& overrides = {});
+// Reads and parses a case file.
+Case load_case(const std::string& path, const std::vector<std::string>& overrides = {});
+// The resolved case as TOML text.
+std::string resolved_toml(const Case& c);
+
+}  // namespace wavesph

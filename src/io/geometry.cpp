@@ -1,0 +1,225 @@
+#include "io/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "physics/eos.hpp"
+#include "physics/repulsive_wall.hpp"
+#include "physics/solver_registry.hpp"
+
+namespace wavesph {
+
+namespace {
+
+// Even-odd rule.
+bool inside_polygon(const std::vector<Point>& poly, const Point& p) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const Point& a = poly[i];
+    const Point& b = poly[j];
+    if ((a[1] > p[1]) != (b[1] > p[1]) && p[0] < (b[0] - a[0]) * (p[1] - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
+  }
+  return in;
+}
+
+struct Box {
+  double x_lo = 1e300, z_lo = 1e300, x_hi = -1e300, z_hi = -1e300;
+  void add(const Point& p) {
+    x_lo = std::min(x_lo, p[0]);
+    z_lo = std::min(z_lo, p[1]);
+    x_hi = std::max(x_hi, p[0]);
+    z_hi = std::max(z_hi, p[1]);
+  }
+};
+
+// Top of the fluid region: the free surface its hydrostatic density is measured from.
+double region_top(const FluidSpec& f) {
+  switch (f.shape) {
+    case FluidSpec::Shape::kRectangle: return f.max[1];
+    case FluidSpec::Shape::kPolygon: {
+      double top = -1e300;
+      for (const Point& p : f.points) top = std::max(top, p[1]);
+      return top;
+    }
+    case FluidSpec::Shape::kBelowLevel: return f.level;
+  }
+  return 0;
+}
+
+void add_wall(Particles& s, const WallSpec& w, double db_target, double mass, double rho0) {
+  // Points along the polyline: every vertex, and each segment cut into pieces of about Δb.
+  std::vector<Point> pts;
+  std::vector<double> spacing;
+  const std::size_t nseg = w.points.size() - 1;
+  for (std::size_t k = 0; k < nseg; ++k) {
+    const Point& a = w.points[k];
+    const Point& b = w.points[k + 1];
+    const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const int pieces = std::max(1, static_cast<int>(std::lround(len / db_target)));
+    for (int i = 0; i < pieces; ++i) {
+      const double t = static_cast<double>(i) / pieces;
+      pts.push_back({a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])});
+      spacing.push_back(len / pieces);
+    }
+  }
+  if (!w.closed) {
+    pts.push_back(w.points.back());
+    spacing.push_back(spacing.back());
+  }
+  const std::size_t n = pts.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // Tangent from the two neighbours along the wall (one at an open end).
+    const bool first = i == 0 && !w.closed, last = i + 1 == n && !w.closed;
+    const Point& prev = first ? pts[i] : pts[(i + n - 1) % n];
+    const Point& next = last ? pts[i] : pts[(i + 1) % n];
+    double tx = next[0] - prev[0], tz = next[1] - prev[1];
+    const double len = std::hypot(tx, tz);
+    tx /= len;
+    tz /= len;
+    const std::size_t j = s.push(Kind::kWall, pts[i][0], pts[i][1], mass, rho0);
+    s.nx[j] = -tz;  // left normal: fluid on the left of the direction of travel
+    s.nz[j] = tx;
+    // Δb: the mean of the two adjacent spacings (they differ only where segments meet).
+    const double before = (first ? spacing[i] : spacing[(i + n - 1) % n]);
+    s.wall_db[j] = 0.5 * (before + spacing[i]);
+  }
+}
+
+}  // namespace
+
+double signed_wall_distance(const std::vector<WallSpec>& walls, const Point& p) {
+  double best = std::numeric_limits<double>::infinity();
+  double best_normal = 0;  // |component along the segment normal|, to break ties at shared vertices
+  double sign = 1;
+  for (const WallSpec& w : walls) {
+    for (std::size_t k = 0; k + 1 < w.points.size(); ++k) {
+      const Point& a = w.points[k];
+      const Point& b = w.points[k + 1];
+      const double ex = b[0] - a[0], ez = b[1] - a[1];
+      const double len2 = ex * ex + ez * ez;
+      const double t = std::clamp(((p[0] - a[0]) * ex + (p[1] - a[1]) * ez) / len2, 0.0, 1.0);
+      const double cx = a[0] + t * ex, cz = a[1] + t * ez;
+      const double dx = p[0] - cx, dz = p[1] - cz;
+      const double d = std::hypot(dx, dz);
+      const double along_n = (-ez * dx + ex * dz) / std::sqrt(len2);  // left normal component
+      if (d < best - 1e-12 || (d < best + 1e-12 && std::abs(along_n) > best_normal)) {
+        best = d;
+        best_normal = std::abs(along_n);
+        sign = along_n >= 0 ? 1.0 : -1.0;
+      }
+    }
+  }
+  return sign * best;
+}
+
+Scene build_scene(const Case& c) {
+  Scene sc;
+  sc.sph = c.sph;
+  Box walls_box;
+  for (const WallSpec& w : c.walls) {
+    for (const Point& p : w.points) walls_box.add(p);
+  }
+  const double dx = c.sph.dx;
+  const double z_bed = walls_box.z_lo;
+
+  // Still-water level and depth: the highest fluid top above the lowest wall point.
+  double z_swl = -1e300;
+  for (const FluidSpec& f : c.fluids) z_swl = std::max(z_swl, region_top(f));
+  sc.sph.z_swl = z_swl;
+  sc.sph.depth = z_swl - z_bed;
+  if (!(sc.sph.depth > 0)) {
+    throw InputError(fmt::format("{}: geometry.fluid: the fluid's top ({} m) is not above the lowest wall "
+                                 "point ({} m)", c.file, z_swl, z_bed));
+  }
+  sc.sph.c0 = c.sph.sound_coef * std::sqrt(c.gravity * sc.sph.depth);
+  const TaitEos eos(c.sph.rho0, sc.sph.c0);
+
+  // Fluid: lattice points i·dx, j·dx inside each region, at least dx/2 from every wall.
+  const double tol = 1e-9 * dx;
+  std::vector<Point> placed;
+  for (const FluidSpec& f : c.fluids) {
+    Box b;
+    switch (f.shape) {
+      case FluidSpec::Shape::kRectangle:
+        b.add(f.min);
+        b.add(f.max);
+        break;
+      case FluidSpec::Shape::kPolygon:
+        for (const Point& p : f.points) b.add(p);
+        break;
+      case FluidSpec::Shape::kBelowLevel:
+        if (f.level > walls_box.z_hi + tol) {
+          throw InputError(fmt::format("{}: {}.level: {} m is above the top of the walls ({} m): the fluid "
+                                       "would lie outside the walls", f.where, f.path, f.level, walls_box.z_hi));
+        }
+        b = walls_box;
+        b.x_lo = std::max(b.x_lo, f.x_min);
+        b.x_hi = std::min(b.x_hi, f.x_max);
+        b.z_hi = f.level;
+        break;
+    }
+    if (b.x_lo < walls_box.x_lo - tol || b.x_hi > walls_box.x_hi + tol || b.z_lo < walls_box.z_lo - tol ||
+        b.z_hi > walls_box.z_hi + tol) {
+      throw InputError(fmt::format("{}: {}: the fluid region [{}, {}] x [{}, {}] m lies outside the walls "
+                                   "(they span [{}, {}] x [{}, {}] m)", f.where, f.path, b.x_lo, b.x_hi, b.z_lo,
+                                   b.z_hi, walls_box.x_lo, walls_box.x_hi, walls_box.z_lo, walls_box.z_hi));
+    }
+    const double top = region_top(f);
+    const long i0 = static_cast<long>(std::floor(b.x_lo / dx)), i1 = static_cast<long>(std::ceil(b.x_hi / dx));
+    const long j0 = static_cast<long>(std::floor(b.z_lo / dx)), j1 = static_cast<long>(std::ceil(b.z_hi / dx));
+    std::size_t n_here = 0;
+    for (long j = j0; j <= j1; ++j) {
+      for (long i = i0; i <= i1; ++i) {
+        const Point p{i * dx, j * dx};
+        // Half-open (min, max]: a region that starts at a wall gets its first row dx away from it.
+        if (!(p[0] > b.x_lo + tol && p[0] <= b.x_hi + tol && p[1] > b.z_lo + tol && p[1] <= b.z_hi + tol)) continue;
+        if (f.shape == FluidSpec::Shape::kPolygon && !inside_polygon(f.points, p)) continue;
+        const double d = signed_wall_distance(c.walls, p);
+        if (d < -tol) {
+          if (f.shape == FluidSpec::Shape::kBelowLevel) continue;  // "inside the walls" by definition
+          throw InputError(fmt::format("{}: {}: the fluid reaches outside the walls (the point [{:.6g}, {:.6g}] "
+                                       "m is on the solid side of the nearest wall)", f.where, f.path, p[0], p[1]));
+        }
+        if (d < 0.5 * dx - tol) {
+          ++sc.n_near_wall;
+          continue;
+        }
+        const double rho = eos.density(c.sph.rho0 * c.gravity * (top - p[1]));
+        sc.particles.push(Kind::kFluid, p[0], p[1], rho * dx * dx, rho);
+        placed.push_back(p);
+        ++n_here;
+      }
+    }
+    if (n_here == 0) {
+      throw InputError(fmt::format("{}: {}: the region holds no lattice point at dx = {} m inside the walls",
+                                   f.where, f.path, dx));
+    }
+  }
+  // Overlapping regions would stack two particles on one lattice point.
+  std::vector<std::pair<long, long>> cells;
+  cells.reserve(placed.size());
+  for (const Point& p : placed) cells.emplace_back(std::lround(p[0] / dx), std::lround(p[1] / dx));
+  std::sort(cells.begin(), cells.end());
+  if (std::adjacent_find(cells.begin(), cells.end()) != cells.end()) {
+    throw InputError(fmt::format("{}: geometry.fluid: two fluid regions overlap", c.file));
+  }
+  sc.n_fluid = sc.particles.size();
+
+  const double wall_mass = c.sph.rho0 * dx * dx;
+  for (const WallSpec& w : c.walls) add_wall(sc.particles, w, c.wall_spacing, wall_mass, c.sph.rho0);
+  sc.n_wall = sc.particles.size() - sc.n_fluid;
+  for (std::size_t i = sc.n_fluid; i < sc.particles.size(); ++i) {
+    sc.particles.wall_eps_z[i] = wall_depth_factor(sc.particles.z[i], z_swl, sc.sph.depth);
+  }
+
+  const double margin = 2.0 * c.sph.h;
+  sc.grid = wcsph_grid(walls_box.x_lo - margin, walls_box.z_lo - margin, walls_box.x_hi + margin,
+                       walls_box.z_hi + c.headroom, c.sph.h);
+  return sc;
+}
+
+}  // namespace wavesph

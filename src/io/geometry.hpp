@@ -1,0 +1,29 @@
+// From a validated case to particles: walls as rows of repulsive particles along the polylines (normals
+// from their neighbours along the wall), fluid on a square lattice at dx with hydrostatic density
+// (DESIGN.md §2, "Initial state"). Geometry errors (fluid outside the walls…) are InputErrors naming the
+// table they come from.
+#pragma once
+
+#include <cstddef>
+
+#include "core/cell_index.hpp"
+#include "core/particles.hpp"
+#include "io/case_file.hpp"
+
+namespace wavesph {
+
+struct Scene {
+  Particles particles;
+  SphParams sph;               // with c0, depth and z_swl filled in
+  CellGrid grid;
+  std::size_t n_fluid = 0, n_wall = 0;
+  std::size_t n_near_wall = 0;  // lattice points left empty because they were within dx/2 of a wall
+};
+
+Scene build_scene(const Case& c);
+
+// Signed distance of p to the walls [m]: positive on the fluid side (left of the direction of travel)
+// of the nearest wall segment.
+double signed_wall_distance(const std::vector<WallSpec>& walls, const Point& p);
+
+}  // namespace wavesph

@@ -1,0 +1,142 @@
+#include "io/hdf5_snapshot.hpp"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <fstream>
+#include <type_traits>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+
+namespace wavesph {
+
+namespace {
+
+template <class T>
+hid_t native_type() {
+  if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
+  if constexpr (std::is_same_v<T, std::uint32_t>) return H5T_NATIVE_UINT32;
+  if constexpr (std::is_same_v<T, std::uint8_t>) return H5T_NATIVE_UINT8;
+}
+
+template <class T>
+std::string xdmf_type() {
+  if constexpr (std::is_same_v<T, double>) return "NumberType=\"Float\" Precision=\"8\"";
+  if constexpr (std::is_same_v<T, std::uint32_t>) return "NumberType=\"UInt\" Precision=\"4\"";
+  if constexpr (std::is_same_v<T, std::uint8_t>) return "NumberType=\"UChar\" Precision=\"1\"";
+}
+
+// Closes an HDF5 handle at scope exit.
+struct Handle {
+  hid_t id;
+  herr_t (*close)(hid_t);
+  ~Handle() {
+    if (id >= 0) close(id);
+  }
+};
+
+void check(bool ok, const std::string& path, const char* what) {
+  if (!ok) throw OutputError(fmt::format("cannot write snapshot {}: {} failed", path, what));
+}
+
+void write_scalar_attr(hid_t loc, const char* name, hid_t type, const void* v, const std::string& path) {
+  Handle space{H5Screate(H5S_SCALAR), H5Sclose};
+  Handle attr{H5Acreate2(loc, name, type, space.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+  check(attr.id >= 0 && H5Awrite(attr.id, type, v) >= 0, path, "attribute");
+}
+
+}  // namespace
+
+void write_snapshot(const std::string& path, const Particles& s, double time, std::uint64_t step) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const std::string tmp = path + ".tmp";
+  {
+    Handle file{H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose};
+    check(file.id >= 0, path, "create");
+    Handle dcpl{H5Pcreate(H5P_DATASET_CREATE), H5Pclose};
+    H5Pset_obj_track_times(dcpl.id, 0);  // no timestamps: the same state gives the same bytes
+    const hsize_t n = s.size();
+    Handle space{H5Screate_simple(1, &n, nullptr), H5Sclose};
+    s.for_each_field([&](std::string_view name, const auto& f, unsigned flags) {
+      if (!(flags & kOutput)) return;
+      using T = typename std::decay_t<decltype(f)>::value_type;
+      const std::string nm(name);
+      Handle ds{H5Dcreate2(file.id, nm.c_str(), native_type<T>(), space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT),
+                H5Dclose};
+      check(ds.id >= 0, path, "dataset create");
+      if (n > 0) check(H5Dwrite(ds.id, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, f.data()) >= 0, path, "dataset write");
+    });
+    write_scalar_attr(file.id, "time", H5T_NATIVE_DOUBLE, &time, path);
+    write_scalar_attr(file.id, "step", H5T_NATIVE_UINT64, &step, path);
+    check(H5Fflush(file.id, H5F_SCOPE_GLOBAL) >= 0, path, "flush");
+  }
+  check(std::rename(tmp.c_str(), path.c_str()) == 0, path, "rename");
+}
+
+std::vector<double> read_snapshot_field(const std::string& path, const std::string& name) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  Handle file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  if (file.id < 0) throw OutputError(fmt::format("cannot open snapshot {}", path));
+  Handle ds{H5Dopen2(file.id, name.c_str(), H5P_DEFAULT), H5Dclose};
+  if (ds.id < 0) throw OutputError(fmt::format("snapshot {} has no dataset '{}'", path, name));
+  Handle space{H5Dget_space(ds.id), H5Sclose};
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space.id, &n, nullptr);
+  std::vector<double> v(n);
+  if (n > 0 && H5Dread(ds.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
+    throw OutputError(fmt::format("cannot read '{}' from {}", name, path));
+  }
+  return v;
+}
+
+double read_snapshot_time(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  Handle file{H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  if (file.id < 0) throw OutputError(fmt::format("cannot open snapshot {}", path));
+  Handle attr{H5Aopen(file.id, "time", H5P_DEFAULT), H5Aclose};
+  double t = 0;
+  if (attr.id < 0 || H5Aread(attr.id, H5T_NATIVE_DOUBLE, &t) < 0) {
+    throw OutputError(fmt::format("snapshot {} has no time", path));
+  }
+  return t;
+}
+
+void XdmfIndex::add(const std::string& file, double time, std::size_t n, const Particles& s) {
+  if (fields_.empty()) {
+    s.for_each_field([&](std::string_view name, const auto& f, unsigned flags) {
+      using T = typename std::decay_t<decltype(f)>::value_type;
+      if (flags & kOutput) fields_.emplace_back(std::string(name), xdmf_type<T>());
+    });
+  }
+  entries_.push_back({file, time, n});
+  std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+                  "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  for (const Entry& e : entries_) {
+    x += fmt::format("   <Grid Name=\"t={:.6f}\" GridType=\"Uniform\">\n    <Time Value=\"{:.17g}\"/>\n"
+                     "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\"/>\n"
+                     "    <Geometry GeometryType=\"X_Y\">\n", e.time, e.time, e.n);
+    for (const char* c : {"x", "z"}) {
+      x += fmt::format("     <DataItem Dimensions=\"{}\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+                       "{}:/{}</DataItem>\n", e.n, e.file, c);
+    }
+    x += "    </Geometry>\n";
+    for (const auto& [name, type] : fields_) {
+      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+                       "     <DataItem Dimensions=\"{}\" {} Format=\"HDF\">{}:/{}</DataItem>\n"
+                       "    </Attribute>\n", name, e.n, type, e.file, name);
+    }
+    x += "   </Grid>\n";
+  }
+  x += "  </Grid>\n </Domain>\n</Xdmf>\n";
+  const std::string tmp = path_ + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << x;
+    if (!out.flush()) throw OutputError(fmt::format("cannot write {}", tmp));
+  }
+  if (std::rename(tmp.c_str(), path_.c_str()) != 0) throw OutputError(fmt::format("cannot write {}", path_));
+}
+
+}  // namespace wavesph

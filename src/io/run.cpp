@@ -1,0 +1,203 @@
+#include "io/run.hpp"
+
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "core/stepper.hpp"
+#include "io/csv_series.hpp"
+#include "io/geometry.hpp"
+#include "io/hdf5_snapshot.hpp"
+#include "io/progress.hpp"
+#include "physics/diagnostics.hpp"
+#include "physics/solver_registry.hpp"
+
+#ifndef WAVESPH_BUILD_ID
+#define WAVESPH_BUILD_ID "unknown"
+#endif
+
+namespace fs = std::filesystem;
+
+namespace wavesph {
+
+std::string build_id() { return WAVESPH_BUILD_ID; }
+
+int resolve_threads(int requested) {
+  if (requested > 0) omp_set_num_threads(requested);
+  return omp_get_max_threads();
+}
+
+namespace {
+
+class Log {
+ public:
+  Log(const std::string& path, std::FILE* console) : out_(path, std::ios::app), console_(console) {
+    if (!out_) throw OutputError(fmt::format("cannot open {}", path));
+  }
+  void line(const std::string& s, bool echo = true) {
+    out_ << s << '\n';
+    out_.flush();
+    if (echo && console_) std::fprintf(console_, "%s\n", s.c_str());
+  }
+
+ private:
+  std::ofstream out_;
+  std::FILE* console_;
+};
+
+// Samples due at t: the first step at or after k·interval writes sample k.
+struct Schedule {
+  double interval = 0;  // 0 = never
+  std::uint64_t next = 0;
+  bool due(double t) const { return interval > 0 && t >= next * interval * (1.0 - 1e-12); }
+  void advance(double t) {
+    while (due(t)) ++next;
+  }
+};
+
+class RunObserver final : public StepObserver {
+ public:
+  RunObserver(const Case& c, Stepper& stepper, const fs::path& dir, Log& log, std::FILE* console,
+              double t_end, std::optional<std::uint64_t> max_steps)
+      : c_(c), stepper_(stepper), dir_(dir), log_(log),
+        diag_((dir / "series" / "diagnostics.csv").string(),
+              {"t", "step", "dt", "n_fluid", "n_wall", "mass", "e_kin", "e_pot", "rho_min", "rho_max", "n_lost",
+               "x_max", "z_max", "v_max"}),
+        xdmf_((dir / "snapshots" / "particles.xdmf").string()), progress_(t_end, console),
+        log_progress_(t_end, nullptr, 10.0),
+        max_steps_(max_steps) {
+    series_.interval = c.series_interval;
+    snapshots_.interval = c.snapshot_interval;
+  }
+
+  void after_step(const Clock& clock) override {
+    output(clock, false);
+    progress_.update(clock.t, clock.step);
+    const std::string line = log_progress_.update(clock.t, clock.step);
+    if (!line.empty()) log_.line(line, false);
+  }
+  bool stop_requested() override { return max_steps_ && last_step_ >= *max_steps_; }
+
+  // Writes the samples due at clock.t (all of them when `final`).
+  void output(const Clock& clock, bool final) {
+    last_step_ = clock.step;
+    if (series_.due(clock.t) || (final && clock.step != last_series_step_)) {
+      write_series(clock);
+      series_.advance(clock.t);
+    }
+    if (snapshots_.due(clock.t) || (final && snapshots_.interval > 0 && clock.step != last_snapshot_step_)) {
+      write_snapshot_now(clock, fmt::format("snapshot_{:06}.h5", snapshot_count_++));
+      snapshots_.advance(clock.t);
+    }
+  }
+
+  void write_snapshot_now(const Clock& clock, const std::string& name) {
+    const Particles& s = stepper_.particles();
+    write_snapshot((dir_ / "snapshots" / name).string(), s, clock.t, clock.step);
+    if (name.rfind("snapshot_", 0) == 0) xdmf_.add(name, clock.t, s.size(), s);
+    last_snapshot_step_ = clock.step;
+  }
+
+  void finish() { progress_.finish(); }
+
+ private:
+  void write_series(const Clock& clock) {
+    const Diagnostics d = compute_diagnostics(stepper_.particles(), c_.gravity);
+    diag_.row({clock.t, static_cast<double>(clock.step), clock.dt, static_cast<double>(d.n_fluid),
+               static_cast<double>(d.n_wall), d.mass, d.e_kin, d.e_pot, d.rho_min, d.rho_max,
+               static_cast<double>(clock.n_lost), d.x_max, d.z_max, d.v_max});
+    last_series_step_ = clock.step;
+  }
+
+  const Case& c_;
+  Stepper& stepper_;
+  fs::path dir_;
+  Log& log_;
+  CsvSeries diag_;
+  XdmfIndex xdmf_;
+  Progress progress_;
+  Progress log_progress_;  // a plain line into the log every 10 s
+  std::optional<std::uint64_t> max_steps_;
+  Schedule series_, snapshots_;
+  std::uint64_t last_step_ = 0;
+  std::uint64_t last_series_step_ = ~0ull, last_snapshot_step_ = ~0ull;
+  int snapshot_count_ = 0;
+};
+
+void prepare_directory(const fs::path& dir, bool overwrite) {
+  std::error_code ec;
+  if (fs::exists(dir / "case.toml") && !overwrite) {
+    throw InputError(fmt::format("{} holds an earlier run (case.toml); choose another -o DIR or pass "
+                                 "--overwrite", dir.string()));
+  }
+  if (overwrite) {
+    fs::remove_all(dir / "series", ec);
+    fs::remove_all(dir / "snapshots", ec);
+    fs::remove(dir / "log.txt", ec);
+  }
+  for (const char* sub : {"series", "snapshots"}) {
+    fs::create_directories(dir / sub, ec);
+    if (ec) throw OutputError(fmt::format("cannot create {}: {}", (dir / sub).string(), ec.message()));
+  }
+}
+
+}  // namespace
+
+RunSummary run_case(const Case& c, const RunOptions& opt) {
+  const fs::path dir(opt.out_dir);
+  Scene scene = build_scene(c);  // geometry errors before anything is written
+  prepare_directory(dir, opt.overwrite);
+  {
+    std::ofstream out(dir / "case.toml");
+    out << resolved_toml(c);
+    if (!out.flush()) throw OutputError(fmt::format("cannot write {}", (dir / "case.toml").string()));
+  }
+  Log log((dir / "log.txt").string(), opt.console);
+  RunSummary sum;
+  sum.threads = resolve_threads(opt.threads);
+  sum.n_fluid = scene.n_fluid;
+  sum.n_wall = scene.n_wall;
+  const double t_end = opt.end_time ? std::min(*opt.end_time, c.t_end) : c.t_end;
+
+  auto stepper = make_wcsph_solver(std::move(scene.particles), scene.sph, scene.grid);
+  log.line(fmt::format("wavesph {} | case {} ({}) | {} threads", build_id(), c.name, c.file, sum.threads));
+  log.line(fmt::format("{} fluid + {} wall particles, dx = {:g} m, h = {:.4g} m, c0 = {:.4g} m/s, d = {:.4g} m | {}",
+                       scene.n_fluid, scene.n_wall, scene.sph.dx, scene.sph.h, scene.sph.c0, scene.sph.depth,
+                       stepper->describe()));
+  log.line(fmt::format("running to t = {:g} s into {}", t_end, dir.string()));
+
+  RunObserver obs(c, *stepper, dir, log, opt.console, t_end, opt.max_steps);
+  Clock& clock = sum.clock;
+  obs.output(clock, false);  // the initial state
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    run_time_loop(*stepper, clock, t_end, obs);
+  } catch (const NumericalFailure& e) {
+    obs.finish();
+    log.line(fmt::format("error: {}", e.what()), false);
+    try {
+      obs.write_snapshot_now(clock, "failure.h5");
+      log.line(fmt::format("the state at the failure is in {}", (dir / "snapshots" / "failure.h5").string()), false);
+    } catch (const std::exception&) {
+    }
+    throw;
+  }
+  sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  obs.output(clock, true);
+  obs.finish();
+  const double n = static_cast<double>(stepper->particles().size());
+  sum.particle_steps_per_second = sum.wall_seconds > 0 ? n * clock.step / sum.wall_seconds : 0;
+  log.line(fmt::format("done: t = {:.6g} s, {} steps in {:.2f} s ({:.3g} particle-steps/s, {} threads), "
+                       "{} particles lost over the top", clock.t, clock.step, sum.wall_seconds,
+                       sum.particle_steps_per_second, sum.threads, clock.n_lost));
+  return sum;
+}
+
+}  // namespace wavesph

@@ -1,0 +1,45 @@
+// Running a case into a run directory (DESIGN.md §6):
+//   DIR/case.toml               the fully resolved case
+//   DIR/log.txt                 what was run, with which build, threads and policies; progress; errors
+//   DIR/series/diagnostics.csv  t, step, dt, n_fluid, n_wall, mass, e_kin, e_pot, rho_min, rho_max, n_lost, …
+//   DIR/snapshots/              snapshot_NNNNNN.h5 + particles.xdmf
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "core/clock.hpp"
+#include "io/case_file.hpp"
+
+namespace wavesph {
+
+struct RunOptions {
+  std::string out_dir;                 // run directory
+  int threads = 0;                     // 0 = OpenMP's default (OMP_NUM_THREADS or the cores)
+  std::optional<double> end_time;      // stop here instead of time.end [s]
+  std::optional<std::uint64_t> max_steps;  // stop after this many steps (tests, benchmarks)
+  bool overwrite = false;              // allow a directory that holds an earlier run
+  std::FILE* console = stderr;         // progress and messages; nullptr = silent
+};
+
+struct RunSummary {
+  Clock clock;
+  std::size_t n_fluid = 0, n_wall = 0;
+  int threads = 0;
+  double wall_seconds = 0;
+  double particle_steps_per_second = 0;  // (fluid + wall particles) × steps / wall time of the loop
+};
+
+// Runs the case. Throws InputError (bad geometry), NumericalFailure (after writing
+// snapshots/failure.h5 and logging it) or OutputError.
+RunSummary run_case(const Case& c, const RunOptions& opt);
+
+// The thread count a run with `requested` threads uses (0 = default).
+int resolve_threads(int requested);
+
+// The build id (git revision and build type) stored in logs.
+std::string build_id();
+
+}  // namespace wavesph

@@ -1,0 +1,50 @@
+// Repulsive wall particles (Monaghan & Kos 1999, eqs. 2.3–2.6; Rogers & Dalrymple 2008; as SPHysics 2-D
+// implements them), DESIGN.md §2. A wall particle k with unit normal n (into the fluid) exerts on fluid
+// particle a, per unit mass,
+//   f = n · R(ψ) · P(ξ) · ε,   ψ = (r_a − r_k)·n,  ξ = (r_a − r_k)·t,  q = ψ/(2h),
+//   R = A (1 − q)/√q for 0 < q < 1,  A = 0.01 c_a²/(β² h),  β = c_s/10,
+//   P = ½(1 + cos(π|ξ|/Δb)) for |ξ| < Δb,
+//   ε = ε(z) + ε(u⊥): ε(z) from the wall particle's depth (see wall_depth_factor), plus |v_k|²/(2g d) for
+//   a moving wall; ε(u⊥) = min(1, 40|u⊥|/c0) when u⊥ = (v_a − v_k)·n < 0, else 0.
+// The reaction on the wall particle is −m_a f.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "physics/kernels.hpp"
+
+namespace wavesph {
+
+// ε(z) for a wall particle at depth D = z_swl − z below the still-water level of a depth d.
+inline double wall_depth_factor(double z, double z_swl, double depth) {
+  const double D = z_swl - z;
+  if (D < 0.0) return 0.02;
+  if (D / depth > 0.98) return 1.0;
+  return 0.02 + D / depth;
+}
+
+struct RepulsiveWall {
+  double two_h = 0;        // 2h [m]
+  double a_over_c2 = 0;    // A/c_a² = 0.01/(β² h) [1/m]
+  double inv_c0 = 0;       // 1/c0 [s/m]
+  double inv_2gd = 0;      // 1/(2 g d) [s²/m²]
+  // The singularity of R at ψ → 0 is cut at q = kQMin; a fluid particle never comes that close in a
+  // healthy run (the force there is already 30 times its value at q = 1/2).
+  static constexpr double kQMin = 1e-3;
+
+  // Magnitude of f along n [m/s²] for normal distance psi > 0 and tangential offset xi.
+  double magnitude(double psi, double xi, double db, double c_a, double eps_z, double u_perp,
+                   double vk2) const {
+    const double q = psi / two_h;
+    const double abs_xi = std::abs(xi);
+    if (q >= 1.0 || abs_xi >= db) return 0.0;
+    const double qc = std::max(q, kQMin);
+    const double r = a_over_c2 * c_a * c_a * (1.0 - qc) / std::sqrt(qc);
+    const double p = 0.5 * (1.0 + std::cos(kPi * abs_xi / db));
+    const double eps_u = u_perp < 0.0 ? std::min(1.0, -40.0 * u_perp * inv_c0) : 0.0;
+    return r * p * (eps_z + vk2 * inv_2gd + eps_u);
+  }
+};
+
+}  // namespace wavesph

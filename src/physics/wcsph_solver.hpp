@@ -1,0 +1,123 @@
+// The WCSPH stepper: sort, optional Shepard filter, force evaluations and the integrator, once per step
+// (DESIGN.md §2). Kernel, viscosity and XSPH are compile-time policies; the integrator is chosen once
+// per run (it is outside the pair loop).
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "core/cell_index.hpp"
+#include "core/error.hpp"
+#include "core/integrators.hpp"
+#include "core/stepper.hpp"
+#include "physics/wcsph_forces.hpp"
+
+namespace wavesph {
+
+// Cells are 2h plus a skin so that the neighbours found at the sort stay complete while the particles
+// move during the step (a re-sort happens if a particle moves more than half the skin).
+inline constexpr double kCellSkin = 0.04;  // [h]
+
+template <class Kernel, class Viscosity, bool kXsph>
+class WcsphSolver final : public Stepper {
+ public:
+  WcsphSolver(Particles particles, const SphParams& prm, const Viscosity& visc, CellGrid grid)
+      : s_(std::move(particles)), prm_(prm), forces_(prm, visc), grid_(grid) {
+    verlet_ = prm.integrator == "verlet";
+  }
+
+  Particles& particles() override { return s_; }
+  const Particles& particles() const override { return s_; }
+  std::string describe() const override {
+    return fmt::format("{} / {} / {}{}", Kernel::kName, Viscosity::kName, prm_.integrator,
+                       kXsph ? " / xsph" : "");
+  }
+  const CellIndex& cells() const { return cells_; }
+  const WcsphForces<Kernel, Viscosity, kXsph>& forces() const { return forces_; }
+
+  void step(Clock& clock, double dt_max) override {
+    sort(clock);
+    if (prm_.shepard.period > 0 && clock.step > 0 && clock.step % prm_.shepard.period == 0) {
+      forces_.shepard(s_, cells_, rho_buf_);
+    }
+    const ForceResult first = evaluate(clock);
+    double dt = clock.dt_next > 0 ? clock.dt_next : first.dt;
+    dt = std::min(dt, dt_max);
+    double dt_next = first.dt;
+    if (verlet_) {
+      const bool forward = prm_.verlet_reset <= 1 || clock.step % prm_.verlet_reset == 0;
+      verlet_step(s_, dt, forward, advection());
+    } else {
+      const double disp = pc_predict(s_, dt, advection());
+      if (2.0 * disp > kCellSkin * prm_.h) sort(clock);
+      const ForceResult second = evaluate(clock);
+      dt_next = std::min(dt_next, second.dt);
+      pc_correct(s_, dt, advection());
+    }
+    clock.t += dt;
+    clock.dt = dt;
+    clock.dt_next = dt_next;
+    ++clock.step;
+    check_finite(clock);
+  }
+
+ private:
+  Advection advection() const {
+    if constexpr (kXsph) return {s_.ux, s_.uz};
+    return {s_.vx, s_.vz};
+  }
+
+  void sort(Clock& clock) {
+    const SortResult r = cells_.sort(s_, grid_);
+    if (r.escaped >= 0) {
+      throw NumericalFailure(fmt::format(
+          "fluid particle {} escaped the domain at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}): "
+          "it went through a wall or the box [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m",
+          r.escaped_id, r.escaped_x, r.escaped_z, clock.t, clock.step, grid_.x_lo, grid_.x_hi, grid_.z_lo,
+          grid_.z_hi));
+    }
+    clock.n_lost += r.n_lost;
+  }
+
+  ForceResult evaluate(const Clock& clock) {
+    const ForceResult r = forces_.evaluate(s_, cells_);
+    if (r.leaked >= 0) {
+      const std::size_t i = static_cast<std::size_t>(r.leaked);
+      throw NumericalFailure(fmt::format(
+          "fluid particle {} went through a wall at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {})",
+          s_.id[i], s_.x[i], s_.z[i], clock.t, clock.step));
+    }
+    if (!std::isfinite(r.dt) || r.dt <= 0) {
+      throw NumericalFailure(fmt::format("time step is {} at t = {:.6f} s (step {})", r.dt, clock.t,
+                                         clock.step));
+    }
+    return r;
+  }
+
+  void check_finite(const Clock& clock) const {
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s_.size());
+    std::ptrdiff_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      if (!std::isfinite(s_.x[i] + s_.z[i] + s_.vx[i] + s_.vz[i] + s_.rho[i])) bad = std::min(bad, i);
+    }
+    if (bad < n) {
+      throw NumericalFailure(fmt::format(
+          "particle {} is not finite at t = {:.6f} s (step {}): x = {}, z = {}, vx = {}, vz = {}, rho = {}",
+          s_.id[bad], clock.t, clock.step, s_.x[bad], s_.z[bad], s_.vx[bad], s_.vz[bad], s_.rho[bad]));
+    }
+  }
+
+  Particles s_;
+  SphParams prm_;
+  WcsphForces<Kernel, Viscosity, kXsph> forces_;
+  CellGrid grid_;
+  CellIndex cells_;
+  std::vector<double> rho_buf_;
+  bool verlet_ = false;
+};
+
+}  // namespace wavesph

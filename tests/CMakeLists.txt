@@ -1,0 +1,29 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Unit tests: tests/<layer>/test_<file>.cpp mirrors src/<layer>/<file>.
+add_executable(wavesph_unit_tests
+  core/test_cell_index.cpp
+  core/test_radix_sort.cpp
+  core/test_neighbour_loop.cpp
+  physics/test_kernels.cpp
+  physics/test_pair_symmetry.cpp
+  io/test_case_file.cpp)
+target_link_libraries(wavesph_unit_tests PRIVATE wavesph_io GTest::gtest_main)
+target_compile_definitions(wavesph_unit_tests PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(wavesph_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Regression tests: whole runs against analytic solutions and the reference data.
+add_executable(wavesph_regression_tests
+  regression/test_still_tank.cpp
+  regression/test_dam_break.cpp
+  regression/test_determinism.cpp
+  regression/run_helpers.cpp)
+target_link_libraries(wavesph_regression_tests PRIVATE wavesph_io GTest::gtest_main)
+target_compile_definitions(wavesph_regression_tests PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           WAVESPH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/runs")
+gtest_discover_tests(wavesph_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression)
+
+# The command line: exit status and one-line messages.
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/test_cli.sh $<TARGET_FILE:wavesph>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli)

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The command line: help, exit statuses and one-line error messages naming the key.
+# Usage: test_cli.sh WAVESPH SOURCE_DIR WORK_DIR
+set -u
+exe=$1 src=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+fail=0
+expect() {  # expect STATUS PATTERN -- command...
+  local want=$1 pattern=$2
+  shift 3
+  "$@" > "$work/out" 2> "$work/err"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL: '$*' exited $got, expected $want"; cat "$work/err"; fail=1; return
+  fi
+  if [ -n "$pattern" ] && ! grep -qE -- "$pattern" "$work/out" "$work/err"; then
+    echo "FAIL: '$*' output lacks /$pattern/"; cat "$work/out" "$work/err"; fail=1
+  fi
+}
+expect 0 "run" -- "$exe" --help
+expect 0 "--end-time" -- "$exe" run --help
+expect 0 "CASE" -- "$exe" check --help
+expect 0 "particles +1960 fluid" -- "$exe" check "$src/cases/still_tank.toml"
+expect 0 "expected dt" -- "$exe" check "$src/cases/dam_break.toml"
+# Bad input: status 2, one line on stderr with file, line and key.
+printf '[resolution]\ndx = -1\n[[geometry.wall]]\npoints=[[0,1],[0,0],[1,0],[1,1]]\n[[geometry.fluid]]\nshape="below_level"\nlevel=0.5\n[time]\nend=1\n' > "$work/bad.toml"
+expect 2 "bad.toml:2:[0-9]+: resolution.dx: must be > 0" -- "$exe" run "$work/bad.toml" -o "$work/bad"
+[ "$(wc -l < "$work/err")" -eq 1 ] || { echo "FAIL: more than one line on stderr"; cat "$work/err"; fail=1; }
+[ -e "$work/bad/case.toml" ] && { echo "FAIL: a refused case wrote a run directory"; fail=1; }
+expect 2 "numerics.cfl: must be in" -- "$exe" check "$src/cases/still_tank.toml" --set numerics.cfl=3
+expect 2 "time.ends?: unknown key" -- "$exe" check "$src/cases/still_tank.toml" --set time.ends=3
+expect 2 "" -- "$exe" run "$work/does_not_exist.toml"
+# A short run: the run directory and its files; --threads is logged.
+expect 0 "results in" -- "$exe" run "$src/cases/dam_break.toml" -o "$work/run" --threads 2 --max-steps 20 \
+  --set resolution.dx=5e-3
+for f in case.toml log.txt series/diagnostics.csv snapshots/particles.xdmf snapshots/snapshot_000000.h5; do
+  [ -s "$work/run/$f" ] || { echo "FAIL: run directory lacks $f"; fail=1; }
+done
+grep -q "2 threads" "$work/run/log.txt" || { echo "FAIL: thread count not logged"; fail=1; }
+head -1 "$work/run/series/diagnostics.csv" | grep -q "^t,step,dt,n_fluid,n_wall,mass,e_kin,e_pot,rho_min,rho_max,n_lost" \
+  || { echo "FAIL: diagnostics header"; fail=1; }
+# An earlier run is not overwritten without --overwrite.
+expect 2 "holds an earlier run" -- "$exe" run "$src/cases/dam_break.toml" -o "$work/run" --max-steps 1
+# A run that goes bad stops with status 3 and says which particle, where and when.
+expect 3 "fluid particle [0-9]+ .*(through a wall|escaped).* t = " -- "$exe" run "$src/cases/dam_break.toml" \
+  -o "$work/blow" --set numerics.cfl=1 --set fluid.sound_speed_coefficient=1 --set resolution.dx=5e-3
+[ -s "$work/blow/snapshots/failure.h5" ] || { echo "FAIL: no failure snapshot"; fail=1; }
+exit $fail

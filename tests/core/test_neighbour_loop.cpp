@@ -1,0 +1,91 @@
+// The cell-list neighbour loop against its slow twin, an O(N²) brute force (SWIFT tests/test27cells.c).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "core/cell_index.hpp"
+#include "physics/kernels.hpp"
+#include "physics/solver_registry.hpp"
+#include "physics/viscosity.hpp"
+#include "physics/wcsph_forces.hpp"
+
+namespace wavesph {
+namespace {
+
+constexpr double kH = 0.013;
+
+Particles random_fluid(std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 0.3), v(-0.5, 0.5), r(995.0, 1010.0);
+  Particles s;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t j = s.push(Kind::kFluid, u(rng), u(rng), 0.1 + 0.01 * (i % 7), r(rng));
+    s.vx[j] = v(rng);
+    s.vz[j] = v(rng);
+  }
+  return s;
+}
+
+TEST(NeighbourLoop, FindsTheSamePairsAsBruteForce) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    Particles s = random_fluid(1500, seed);
+    CellIndex ci;
+    ci.sort(s, wcsph_grid(0.0, 0.0, 0.3, 0.3, kH));
+    const double four_h2 = 4 * kH * kH;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      std::vector<std::uint32_t> fast, slow;
+      ci.for_each_candidate(i, [&](std::uint32_t j) {
+        const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
+        if (j != i && dx * dx + dz * dz < four_h2) fast.push_back(j);
+      });
+      for (std::uint32_t j = 0; j < s.size(); ++j) {
+        const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
+        if (j != i && dx * dx + dz * dz < four_h2) slow.push_back(j);
+      }
+      std::sort(fast.begin(), fast.end());
+      ASSERT_EQ(fast, slow) << "particle " << i << " seed " << seed;
+    }
+  }
+}
+
+// The whole force evaluation against a brute-force twin of continuity and the pressure term.
+TEST(NeighbourLoop, ForceSumsMatchBruteForce) {
+  Particles s = random_fluid(1200, 9);
+  SphParams prm;
+  prm.dx = kH / 1.3;
+  prm.h = kH;
+  prm.c0 = 20;
+  prm.depth = 0.3;
+  prm.g = 0;
+  LaminarViscosity visc{1e-6, prm.eta2()};
+  WcsphForces<QuadraticKernel, LaminarViscosity, false> forces(prm, visc);
+  CellIndex ci;
+  ci.sort(s, wcsph_grid(0.0, 0.0, 0.3, 0.3, kH));
+  forces.evaluate(s, ci);
+  const QuadraticKernel w(kH);
+  const TaitEos eos(prm.rho0, prm.c0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double drho = 0, ax = 0, az = 0, scale = 0;
+    for (std::size_t j = 0; j < s.size(); ++j) {
+      const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j], r2 = dx * dx + dz * dz;
+      if (j == i || r2 >= 4 * kH * kH) continue;
+      const double f = w.f(std::sqrt(r2));
+      const double dvx = s.vx[i] - s.vx[j], dvz = s.vz[i] - s.vz[j];
+      drho += s.m[j] * f * (dvx * dx + dvz * dz);
+      const double c = eos.pressure(s.rho[i]) / (s.rho[i] * s.rho[i]) + eos.pressure(s.rho[j]) / (s.rho[j] * s.rho[j]);
+      const double lam = visc.coefficient(s.m[j], f, r2, s.rho[i], s.rho[j]);
+      ax += -s.m[j] * c * f * dx + lam * dvx;
+      az += -s.m[j] * c * f * dz + lam * dvz;
+      scale += std::abs(s.m[j] * c * f) * std::sqrt(r2);
+    }
+    ASSERT_NEAR(s.drho[i], drho, 1e-12 * (std::abs(drho) + 1)) << i;
+    ASSERT_NEAR(s.ax[i], ax, 1e-12 * scale) << i;
+    ASSERT_NEAR(s.az[i], az, 1e-12 * scale) << i;
+  }
+}
+
+}  // namespace
+}  // namespace wavesph

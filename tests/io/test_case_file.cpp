@@ -1,0 +1,179 @@
+// Every class of bad input is refused before any work, with file, line and key named on one line.
+#include "io/case_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <string>
+
+#include "core/error.hpp"
+#include "io/geometry.hpp"
+
+namespace wavesph {
+namespace {
+
+const std::string kGood = R"([resolution]
+dx = 0.01
+
+[[geometry.wall]]
+name = "tank"
+points = [[0.0, 0.5], [0.0, 0.0], [0.5, 0.0], [0.5, 0.5]]
+
+[[geometry.fluid]]
+shape = "below_level"
+level = 0.3
+
+[time]
+end = 1.0
+)";
+
+// Replaces the first occurrence of `from` in the good case.
+std::string edit(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  s.replace(at, from.size(), to);
+  return s;
+}
+
+// Parses (and builds the geometry of) `text`; returns the error message, or "" if accepted.
+std::string error_of(const std::string& text, const std::vector<std::string>& sets = {}) {
+  try {
+    const Case c = parse_case(text, "bad.toml", sets);
+    build_scene(c);
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.find('\n'), std::string::npos) << "one line: " << m;
+    return m;
+  }
+  return "";
+}
+
+// The message names the file and line, the key, and the reason.
+void expect_refused(const std::string& msg, const std::string& key, const std::string& reason, int line = -1) {
+  ASSERT_FALSE(msg.empty()) << "accepted, expected an error about " << key;
+  EXPECT_NE(msg.find(key), std::string::npos) << msg;
+  EXPECT_NE(msg.find(reason), std::string::npos) << msg;
+  if (line > 0) {
+    EXPECT_NE(msg.find("bad.toml:" + std::to_string(line) + ":"), std::string::npos) << msg;
+  }
+}
+
+TEST(CaseFile, GoodCaseIsAcceptedWithDefaultsFilledIn) {
+  const Case c = parse_case(kGood, "good.toml");
+  EXPECT_EQ(c.name, "good");
+  EXPECT_DOUBLE_EQ(c.sph.dx, 0.01);
+  EXPECT_NEAR(c.sph.h, 0.92 * std::sqrt(2.0) * 0.01, 1e-15);
+  EXPECT_EQ(c.sph.kernel, "quadratic");
+  EXPECT_EQ(c.sph.viscosity, "laminar_sps");
+  EXPECT_EQ(c.sph.integrator, "predictor_corrector");
+  EXPECT_DOUBLE_EQ(c.sph.cfl, 0.2);
+  EXPECT_EQ(c.sph.shepard.period, 30);
+  // The resolved case holds every default and parses back to the same case.
+  const std::string resolved = resolved_toml(c);
+  for (const char* key : {"cfl", "kernel", "h_coefficient", "snapshot_interval", "series_interval", "headroom"}) {
+    EXPECT_NE(resolved.find(key), std::string::npos) << key;
+  }
+  const Case again = parse_case(resolved, "resolved.toml");
+  EXPECT_EQ(resolved_toml(again).substr(resolved_toml(again).find('\n')), resolved.substr(resolved.find('\n')));
+}
+
+TEST(CaseFile, UnknownKeyIsRefused) {
+  expect_refused(error_of(edit("dx = 0.01", "dx = 0.01\ndz = 0.01")), "resolution.dz", "unknown key", 3);
+  expect_refused(error_of("colour = 1\n" + kGood), "colour", "unknown key", 1);
+  expect_refused(error_of(edit("[time]", "[times]\nx=1\n[time]")), "times", "unknown key");
+  expect_refused(error_of(edit("level = 0.3", "level = 0.3\nlevle = 0.2")), "geometry.fluid[0].levle", "unknown key");
+}
+
+TEST(CaseFile, MissingKeyIsRefused) {
+  expect_refused(error_of(edit("dx = 0.01", "")), "resolution.dx", "missing", 1);
+  expect_refused(error_of(edit("end = 1.0", "")), "time.end", "missing");
+  expect_refused(error_of(edit("level = 0.3", "")), "geometry.fluid[0].level", "missing");
+}
+
+TEST(CaseFile, WrongTypeIsRefused) {
+  expect_refused(error_of(edit("dx = 0.01", "dx = \"fine\"")), "resolution.dx", "must be a number", 2);
+  expect_refused(error_of(edit("end = 1.0", "end = true")), "time.end", "must be a number");
+  expect_refused(error_of(edit("[[geometry.wall]]", "[numerics]\nxsph = 1\n[[geometry.wall]]")), "numerics.xsph",
+                 "true or false");
+  expect_refused(error_of(edit("[[0.0, 0.5], [0.0, 0.0]", "[[0.0, 0.5], [0.0]")), "geometry.wall[0].points",
+                 "must be [x, z]");
+}
+
+TEST(CaseFile, OutOfRangeAndUnphysicalValuesAreRefused) {
+  expect_refused(error_of(edit("dx = 0.01", "dx = -0.01")), "resolution.dx", "must be > 0", 2);
+  expect_refused(error_of(edit("dx = 0.01", "dx = 0")), "resolution.dx", "must be > 0");
+  expect_refused(error_of(edit("[[geometry.wall]]", "[numerics]\ncfl = 1.5\n[[geometry.wall]]")), "numerics.cfl",
+                 "must be in (0, 1]");
+  expect_refused(error_of(edit("end = 1.0", "end = -2")), "time.end", "must be > 0");
+  expect_refused(error_of(edit("[[geometry.wall]]", "[numerics]\nkernel = \"gaussian\"\n[[geometry.wall]]")),
+                 "numerics.kernel", "unknown value \"gaussian\"");
+  expect_refused(error_of(edit("[time]", "[output]\nseries_interval = 0\n[time]")), "output.series_interval",
+                 "must be > 0");
+  expect_refused(error_of(edit("[time]", "[fluid]\ndensity = -1\n[time]")), "fluid.density", "must be > 0");
+}
+
+TEST(CaseFile, PolylineThatDoesNotCloseIsRefused) {
+  const std::string block = edit("name = \"tank\"", "name = \"tank\"\nclosed = true");
+  expect_refused(error_of(block), "geometry.wall[0].points", "does not close");
+  const std::string open_polygon = edit("shape = \"below_level\"\nlevel = 0.3",
+                                        "shape = \"polygon\"\npoints = [[0.1, 0.1], [0.2, 0.1], [0.2, 0.2], [0.1, 0.25]]");
+  expect_refused(error_of(open_polygon), "geometry.fluid[0].points", "does not close");
+  expect_refused(error_of(edit("[0.5, 0.0], [0.5, 0.5]", "[0.5, 0.0], [0.5, 0.0]")), "geometry.wall[0].points",
+                 "zero-length");
+}
+
+TEST(CaseFile, FluidOutsideTheWallsIsRefused) {
+  const std::string outside = edit("shape = \"below_level\"\nlevel = 0.3",
+                                   "shape = \"rectangle\"\nmin = [0.4, 0.0]\nmax = [0.7, 0.2]");
+  expect_refused(error_of(outside), "geometry.fluid[0]", "outside the walls", 8);
+  expect_refused(error_of(edit("level = 0.3", "level = 0.8")), "geometry.fluid[0].level", "above the top of the walls");
+  // A rectangle inside the box but on the solid side of a sloping wall.
+  const std::string slope = R"([resolution]
+dx = 0.01
+[[geometry.wall]]
+points = [[0.0, 0.5], [0.0, 0.0], [0.5, 0.0], [1.0, 0.5]]
+[[geometry.fluid]]
+shape = "rectangle"
+min = [0.6, 0.0]
+max = [0.9, 0.05]
+[time]
+end = 1.0
+)";
+  expect_refused(error_of(slope), "geometry.fluid[0]", "solid side");
+}
+
+TEST(CaseFile, OverridesFromTheCommandLine) {
+  const Case c = parse_case(kGood, "good.toml", {"resolution.dx=0.02", "numerics.kernel=wendland_c2",
+                                                  "numerics.filter.type=none", "time.end=0.5"});
+  EXPECT_DOUBLE_EQ(c.sph.dx, 0.02);
+  EXPECT_EQ(c.sph.kernel, "wendland_c2");
+  EXPECT_EQ(c.sph.shepard.period, 0);
+  EXPECT_DOUBLE_EQ(c.t_end, 0.5);
+  // The same validation, naming the override.
+  const std::string m = error_of(kGood, {"resolution.dx=-1"});
+  expect_refused(m, "resolution.dx", "must be > 0");
+  EXPECT_NE(m.find("--set resolution.dx=-1"), std::string::npos) << m;
+  expect_refused(error_of(kGood, {"numerics.cfl=2"}), "numerics.cfl", "must be in (0, 1]");
+  expect_refused(error_of(kGood, {"numerics.speed=2"}), "numerics.speed", "unknown key");
+  expect_refused(error_of(kGood, {"numerics.kernel=gauss"}), "numerics.kernel", "unknown value");
+  expect_refused(error_of(kGood, {"cfl"}), "--set cfl", "section.key=value");
+}
+
+TEST(CaseFile, SyntaxErrorNamesTheLine) {
+  const std::string m = error_of(edit("dx = 0.01", "dx = = 0.01"));
+  ASSERT_FALSE(m.empty());
+  EXPECT_NE(m.find("bad.toml:2:"), std::string::npos) << m;
+}
+
+TEST(CaseFile, ShippedCasesAreValid) {
+  for (const char* name : {"still_tank", "dam_break"}) {
+    const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/" + name + ".toml");
+    const Scene s = build_scene(c);
+    EXPECT_GT(s.n_fluid, 1000u) << name;
+    EXPECT_GT(s.n_wall, 100u) << name;
+  }
+}
+
+}  // namespace
+}  // namespace wavesph

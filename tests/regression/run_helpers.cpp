@@ -1,0 +1,71 @@
+#include "run_helpers.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace wavesph::testing {
+
+Case shipped_case(const std::string& name, const std::vector<std::string>& sets) {
+  return load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/" + name + ".toml", sets);
+}
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path d = fs::path(WAVESPH_TEST_OUTPUT) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d.string();
+}
+
+RunSummary run_quiet(const Case& c, const std::string& name, int threads, std::optional<std::uint64_t> max_steps) {
+  RunOptions opt;
+  opt.out_dir = fresh_dir(name);
+  opt.threads = threads;
+  opt.max_steps = max_steps;
+  opt.console = nullptr;
+  return run_case(c, opt);
+}
+
+Csv read_csv(const std::string& path) {
+  std::ifstream in(path);
+  Csv csv;
+  std::string line;
+  bool header = true;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::string cell;
+    std::size_t k = 0;
+    while (std::getline(ss, cell, ',')) {
+      if (header) {
+        csv.columns.push_back(cell);
+      } else {
+        csv.data[csv.columns.at(k++)].push_back(std::stod(cell));
+      }
+    }
+    header = false;
+  }
+  return csv;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> snapshots(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "snapshots")) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("snapshot_", 0) == 0 && e.path().extension() == ".h5") out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace wavesph::testing
