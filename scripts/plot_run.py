@@ -67,13 +67,14 @@ def plot_last_snapshot(run, out):
     fig.savefig(os.path.join(out, "particles.png"), dpi=90)
 
 
-def plot_dam_break(run, out, a, dx):
+def plot_dam_break(run, out, a, x0, dx):
+    """a: column width, x0: the back wall (the centre line of the symmetric column)."""
     d = read_csv(os.path.join(run, "series", "diagnostics.csv"))
     mm = read_csv(os.path.join(DATA, "martin_moyce_1952_n2.csv"))
     ko = read_csv(os.path.join(DATA, "koshizuka_oka_1996.csv"))
     mh = read_csv(os.path.join(DATA, "martin_moyce_1952_n2_height.csv"))
     fig, ax = plt.subplots(1, 2, figsize=(12, 5))
-    ax[0].plot(d["t"] * np.sqrt(2 * G / a), d["x_max"] / a, label="wavesph")
+    ax[0].plot(d["t"] * np.sqrt(2 * G / a), (d["x_max"] - x0) / a, label="wavesph")
     ax[0].plot(mm["T"], mm["Z"], "o", label="Martin & Moyce 1952")
     ax[0].plot(ko["T"], ko["Z"], "s", mfc="none", label="Koshizuka & Oka 1996")
     ax[0].set_xlabel("T = t √(2g/a)")
@@ -84,7 +85,7 @@ def plot_dam_break(run, out, a, dx):
     for s in snapshots(run):
         with h5py.File(s) as f:
             x, z, kind = f["x"][:], f["z"][:], f["kind"][:]
-            sel = (kind == 0) & (x < 2 * dx)
+            sel = (kind == 0) & (np.abs(x - x0) < dx)
             tau.append(f.attrs["time"] * np.sqrt(G / a))
             eta.append(z[sel].max() / (2 * a) if sel.any() else np.nan)
     ax[1].plot(tau, eta, "-", label="wavesph")
@@ -108,7 +109,8 @@ def main():
     plot_last_snapshot(run, out)
     if case["case"]["name"] == "dam_break":
         fluid = case["geometry"]["fluid"][0]
-        plot_dam_break(run, out, fluid["max"][0] - fluid["min"][0], case["resolution"]["dx"])
+        lo, hi = fluid["min"][0], fluid["max"][0]
+        plot_dam_break(run, out, 0.5 * (hi - lo), 0.5 * (hi + lo), case["resolution"]["dx"])
     print(f"plots in {out}/")
 
 
