@@ -15,22 +15,22 @@ namespace {
 
 using namespace wavesph::testing;
 
-class StillTank : public ::testing::Test {
- protected:
-  // One 2 s run shared by the checks below.
-  static void SetUpTestSuite() {
-    case_ = std::make_unique<Case>(shipped_case("still_tank"));
-    summary_ = run_quiet(*case_, "still_tank", 0);  // throws if a particle goes through a wall
-  }
-  static std::string dir() { return std::string(WAVESPH_TEST_OUTPUT) + "/still_tank"; }
-  static inline std::unique_ptr<Case> case_;
-  static inline RunSummary summary_;
+// One 2 s run per test process, shared by the checks below (ctest runs each test in its own process, so
+// the enabled checks are one test).
+struct StillTankRun {
+  Case c = shipped_case("still_tank");
+  RunSummary summary = run_quiet(c, "still_tank", 0);  // throws if a particle goes through a wall
+  std::string dir = std::string(WAVESPH_TEST_OUTPUT) + "/still_tank";
 };
+const StillTankRun& still_tank() {
+  static const StillTankRun run;
+  return run;
+}
 
-TEST_F(StillTank, NoParticleThroughAWall) {
-  ASSERT_NEAR(summary_.clock.t, 2.0, 1e-12);
-  EXPECT_EQ(summary_.clock.n_lost, 0u);
-  const std::string last = snapshots(dir()).back();
+void check_no_particle_through_a_wall(const StillTankRun& r) {
+  ASSERT_NEAR(r.summary.clock.t, 2.0, 1e-12);
+  EXPECT_EQ(r.summary.clock.n_lost, 0u);
+  const std::string last = snapshots(r.dir).back();
   ASSERT_NEAR(read_snapshot_time(last), 2.0, 1e-12);
   const auto x = read_snapshot_field(last, "x"), z = read_snapshot_field(last, "z");
   const auto kind = read_snapshot_field(last, "kind");
@@ -43,13 +43,13 @@ TEST_F(StillTank, NoParticleThroughAWall) {
     ASSERT_GT(z[i], 0.0);
     ASSERT_LT(z[i], 0.45);
   }
-  EXPECT_EQ(n_fluid, summary_.n_fluid);
+  EXPECT_EQ(n_fluid, r.summary.n_fluid);
 }
 
-TEST_F(StillTank, KineticEnergyDecays) {
+void check_kinetic_energy_decays(const StillTankRun& r) {
   // The start-up transient decays: the mean over the last 0.5 s is well below the peak of the first 0.5 s
   // and below the mean over [1, 1.5] s.
-  const Csv diag = read_csv(dir() + "/series/diagnostics.csv");
+  const Csv diag = read_csv(r.dir + "/series/diagnostics.csv");
   auto mean_over = [&](double a, double b) {
     double s = 0;
     int n = 0;
@@ -70,14 +70,21 @@ TEST_F(StillTank, KineticEnergyDecays) {
   EXPECT_LT(late, mid);
 }
 
+TEST(StillTank, NoParticleThroughAWallAndKineticEnergyDecays) {
+  const StillTankRun& r = still_tank();
+  check_no_particle_through_a_wall(r);
+  check_kinetic_energy_decays(r);
+}
+
 // Issue 2's acceptance, not met yet: measured 2.2–9 % of ρgd (largest 2h above the bed), see the
 // issue-2 closing note. The pressure-gradient operator of this scheme on the particle arrangement the tank
 // settles to under-estimates gradients by about 3 % (measured: −Σ V_b z_ab² F_ab = 0.97), so the
 // pressure grows 3 % too steeply; near the bed the truncated kernel above a repulsive wall adds more,
 // and the free surface sits at about 1.5 % of ρgd. Enabled again when the cause is fixed.
-TEST_F(StillTank, DISABLED_PressureIsHydrostatic) {
-  const std::string last = snapshots(dir()).back();
-  const double d = 0.40, rho0 = 1000.0, g = 9.81, dx = case_->sph.dx, h = case_->sph.h;
+TEST(StillTank, DISABLED_PressureIsHydrostatic) {
+  const StillTankRun& r = still_tank();
+  const std::string last = snapshots(r.dir).back();
+  const double d = 0.40, rho0 = 1000.0, g = 9.81, dx = r.c.sph.dx, h = r.c.sph.h;
   const auto x = read_snapshot_field(last, "x"), z = read_snapshot_field(last, "z");
   const auto p = read_snapshot_field(last, "p"), kind = read_snapshot_field(last, "kind");
   // Pressure profile, averaged over each lattice row in the middle of the tank (≥ 0.1 m = 7.7 h from the
