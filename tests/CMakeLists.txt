@@ -18,6 +18,7 @@ add_executable(wavesph_regression_tests
   regression/test_still_tank.cpp
   regression/test_dam_break.cpp
   regression/test_determinism.cpp
+  regression/test_policies.cpp
   regression/run_helpers.cpp)
 target_link_libraries(wavesph_regression_tests PRIVATE wavesph_io GTest::gtest_main)
 target_compile_definitions(wavesph_regression_tests PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
