@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
   run->add_option("CASE", case_path, "Case file (TOML)")->check(CLI::ExistingFile);
   run->add_option("-o,--output", out_dir, "Run directory (default: runs/<case name>)");
   run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or the cores available)");
-  run->add_option("--end-time", end_time, "Stop at this simulated time [s] instead of time.end");
+  run->add_option("--end-time", end_time, "Run to this simulated time [s] instead of time.end");
   run->add_option("--max-steps", max_steps, "Stop after this many steps");
   run->add_option("--set", sets, "Override a case key: section.key=value (repeatable)")->take_all();
   run->add_flag("--overwrite", overwrite, "Replace an earlier run in the run directory");

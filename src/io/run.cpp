@@ -164,7 +164,7 @@ RunSummary run_case(const Case& c, const RunOptions& opt) {
   sum.threads = resolve_threads(opt.threads);
   sum.n_fluid = scene.n_fluid;
   sum.n_wall = scene.n_wall;
-  const double t_end = opt.end_time ? std::min(*opt.end_time, c.t_end) : c.t_end;
+  const double t_end = opt.end_time.value_or(c.t_end);
 
   auto stepper = make_wcsph_solver(std::move(scene.particles), scene.sph, scene.grid);
   log.line(fmt::format("wavesph {} | case {} ({}) | {} threads", build_id(), c.name, c.file, sum.threads));
