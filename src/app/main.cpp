@@ -32,9 +32,8 @@ int cmd_run(const std::string& path, std::string out, int threads, std::optional
   opt.end_time = end_time;
   opt.max_steps = max_steps;
   opt.overwrite = overwrite || path.empty();  // the demo may be re-run
-  const RunSummary s = run_case(c, opt);
+  run_case(c, opt);
   fmt::print("results in {}/ (series/diagnostics.csv, snapshots/particles.xdmf)\n", opt.out_dir);
-  (void)s;
   return kExitOk;
 }
 

@@ -24,18 +24,23 @@ CellGrid CellGrid::covering(double x_lo, double z_lo, double x_hi, double z_hi, 
   return g;
 }
 
-SortResult CellIndex::sort(Particles& s, const CellGrid& grid, std::vector<std::uint32_t>* lost_ids) {
+// Row of a cell from z in cell units (clamped: the top row reaches up to z_hi).
+std::uint32_t CellIndex::cell_row(double fz) const {
+  return std::min(static_cast<std::uint32_t>(fz), static_cast<std::uint32_t>(grid_.nz - 1));
+}
+
+SortResult CellIndex::sort(Particles& s, const CellGrid& grid) {
   grid_ = grid;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
   constexpr std::uint32_t kLostKey = 0xffffffffu;  // above every Morton key of 16-bit cells
   constexpr std::uint32_t kEscapedKey = 0xfffffffeu;
   keys_.resize(n);
-  cell_.resize(n);
   const double inv = 1.0 / grid.cell;
-  const int id_bits = std::max(1, static_cast<int>(std::bit_width(static_cast<std::uint64_t>(n))));
+  // Ids are unique, so the largest is at least n − 1: its bit width is enough room for every id.
   std::uint32_t max_id = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_id)
   for (std::ptrdiff_t i = 0; i < n; ++i) max_id = std::max(max_id, s.id[i]);
-  const int shift = std::max(id_bits, static_cast<int>(std::bit_width(max_id)));
+  const int shift = std::max(1, static_cast<int>(std::bit_width(max_id)));
 
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -47,21 +52,12 @@ SortResult CellIndex::sort(Particles& s, const CellGrid& grid, std::vector<std::
     } else if (!(fx >= 0 && fz >= 0 && fx < grid.nx)) {  // also catches NaN
       key = kEscapedKey;
     } else {
-      const std::uint32_t cx = static_cast<std::uint32_t>(fx);
-      const std::uint32_t cz = std::min(static_cast<std::uint32_t>(fz),
-                                        static_cast<std::uint32_t>(grid.nz - 1));
-      key = morton_key(cx, cz);
-      cell_[i] = cz * grid.nx + cx;
+      key = morton_key(static_cast<std::uint32_t>(fx), cell_row(fz));
     }
     keys_[i] = (static_cast<std::uint64_t>(key) << shift) | s.id[i];
   }
   radix_.sort(keys_, perm_);
   s.permute(perm_);
-  // Cells of the sorted particles (the cell array was filled in input order).
-  std::vector<std::uint32_t>& cell_sorted = begin_;  // reuse as a buffer
-  cell_sorted.resize(n);
-  for (std::ptrdiff_t i = 0; i < n; ++i) cell_sorted[i] = cell_[perm_[i]];
-  cell_.swap(cell_sorted);
 
   SortResult r;
   std::ptrdiff_t n_keep = n;
@@ -76,12 +72,18 @@ SortResult CellIndex::sort(Particles& s, const CellGrid& grid, std::vector<std::
       }
     } else {
       ++r.n_lost;
-      if (lost_ids) lost_ids->push_back(s.id[i]);
     }
   }
   if (r.escaped >= 0) return r;  // leave the store whole for the error report
   s.resize(static_cast<std::size_t>(n_keep));
+
+  // Linear cell index of each sorted particle, then the begin/end range of each cell.
   cell_.resize(static_cast<std::size_t>(n_keep));
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n_keep; ++i) {
+    const auto cx = static_cast<std::uint32_t>((s.x[i] - grid.x_lo) * inv);
+    cell_[i] = cell_row((s.z[i] - grid.z_lo) * inv) * grid.nx + cx;
+  }
 
   begin_.assign(grid.num_cells(), 0);
   end_.assign(grid.num_cells(), 0);

@@ -38,8 +38,8 @@ struct SortResult {
 
 class CellIndex {
  public:
-  // Sorts `s` by cell, removes lost particles (appended ids go to `lost_ids`) and rebuilds the index.
-  SortResult sort(Particles& s, const CellGrid& grid, std::vector<std::uint32_t>* lost_ids = nullptr);
+  // Sorts `s` by cell, removes lost particles and rebuilds the index.
+  SortResult sort(Particles& s, const CellGrid& grid);
 
   const CellGrid& grid() const { return grid_; }
   std::uint32_t cell_of(std::size_t i) const { return cell_[i]; }
@@ -62,6 +62,8 @@ class CellIndex {
   }
 
  private:
+  std::uint32_t cell_row(double fz) const;
+
   CellGrid grid_;
   std::vector<std::uint32_t> cell_;         // linear cell index of each (sorted) particle
   std::vector<std::uint32_t> begin_, end_;  // particle range of each cell

@@ -49,7 +49,6 @@ struct Particles {
   std::vector<double> drho;        // density rate [kg/m^3/s]
   std::vector<double> ux, uz;      // advection velocity dr/dt (XSPH-corrected when on) [m/s]
   std::vector<double> tau_new_xx, tau_new_xz, tau_new_zz;  // SPS stress being computed [Pa]
-  std::vector<double> mu_max;      // max_b |h v_ab·r_ab/(r_ab²+η²)| for the time step [m/s]
 
   std::size_t size() const { return id.size(); }
 
@@ -102,7 +101,6 @@ struct Particles {
     v("tau_new_xx", s.tau_new_xx, kScratch);
     v("tau_new_xz", s.tau_new_xz, kScratch);
     v("tau_new_zz", s.tau_new_zz, kScratch);
-    v("mu_max", s.mu_max, kScratch);
   }
 
   // Reusable buffers for permute (one per element type).

@@ -1,5 +1,6 @@
 #include "io/case_file.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -16,14 +17,7 @@ constexpr std::string_view kFilterNames[] = {"shepard", "none"};
 constexpr std::string_view kShapeNames[] = {"rectangle", "polygon", "below_level"};
 
 void read_case_section(TomlSection sec, Case& c) {
-  const std::string stem = [&] {
-    std::string f = c.file;
-    const std::size_t slash = f.find_last_of('/');
-    if (slash != std::string::npos) f = f.substr(slash + 1);
-    const std::size_t dot = f.rfind('.');
-    return dot == std::string::npos ? f : f.substr(0, dot);
-  }();
-  c.name = sec.text("name", stem);
+  c.name = sec.text("name", std::filesystem::path(c.file).stem().string());
   sec.check(!c.name.empty() && c.name.find('/') == std::string::npos, "name",
             "must be a non-empty name without '/'");
   c.description = sec.text("description", "");

@@ -53,11 +53,8 @@ toml::node* TomlSection::lookup(std::string_view key, bool required) {
 }
 
 double TomlSection::real(std::string_view key, std::optional<double> fallback) {
-  toml::node* n = lookup(key, !fallback);
-  if (!n) {
-    table_.insert(key, *fallback);
-    return *fallback;
-  }
+  toml::node* n = lookup_or_default(key, fallback);
+  if (!n) return *fallback;
   double v;
   if (auto f = n->as_floating_point()) {
     v = f->get();
@@ -79,31 +76,22 @@ std::optional<double> TomlSection::optional_real(std::string_view key) {
 }
 
 std::int64_t TomlSection::integer(std::string_view key, std::optional<std::int64_t> fallback) {
-  toml::node* n = lookup(key, !fallback);
-  if (!n) {
-    table_.insert(key, *fallback);
-    return *fallback;
-  }
+  toml::node* n = lookup_or_default(key, fallback);
+  if (!n) return *fallback;
   if (auto i = n->as_integer()) return i->get();
   fail(key, fmt::format("must be an integer, not {}", type_name(n->type())));
 }
 
 bool TomlSection::flag(std::string_view key, std::optional<bool> fallback) {
-  toml::node* n = lookup(key, !fallback);
-  if (!n) {
-    table_.insert(key, *fallback);
-    return *fallback;
-  }
+  toml::node* n = lookup_or_default(key, fallback);
+  if (!n) return *fallback;
   if (auto b = n->as_boolean()) return b->get();
   fail(key, fmt::format("must be true or false, not {}", type_name(n->type())));
 }
 
 std::string TomlSection::text(std::string_view key, std::optional<std::string> fallback) {
-  toml::node* n = lookup(key, !fallback);
-  if (!n) {
-    table_.insert(key, *fallback);
-    return *fallback;
-  }
+  toml::node* n = lookup_or_default(key, fallback);
+  if (!n) return *fallback;
   if (auto s = n->as_string()) return s->get();
   fail(key, fmt::format("must be a string, not {}", type_name(n->type())));
 }

@@ -52,6 +52,14 @@ class TomlSection {
 
  private:
   toml::node* lookup(std::string_view key, bool required);
+  // The key's node; when it is absent, the fallback is written into the table (so the resolved case
+  // holds it) and nullptr returned. Without a fallback the key is required.
+  template <class T>
+  toml::node* lookup_or_default(std::string_view key, const std::optional<T>& fallback) {
+    toml::node* n = lookup(key, !fallback);
+    if (!n) table_.insert(key, *fallback);
+    return n;
+  }
   std::string full(std::string_view key) const;
   std::string location(const toml::source_region& src) const;
 

@@ -34,7 +34,7 @@ template <class Kernel, class Viscosity, bool kXsph>
 class WcsphForces {
  public:
   WcsphForces(const SphParams& prm, const Viscosity& visc)
-      : kernel_(prm.h), visc_(visc), eos_(prm.rho0, prm.c0), prm_(prm) {
+      : kernel_(prm.h), visc_(visc), wall_visc_{prm.wall_nu, prm.eta2()}, eos_(prm.rho0, prm.c0), prm_(prm) {
     const double beta = prm.sound_coef / 10.0;
     wall_.two_h = 2.0 * prm.h;
     wall_.a_over_c2 = 0.01 / (beta * beta * prm.h);
@@ -65,8 +65,6 @@ class WcsphForces {
     update_pressure(s);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
     const double h = prm_.h, four_h2 = 4.0 * h * h, eta2 = prm_.eta2(), g = prm_.g;
-    const double wall_nu4 = 4.0 * prm_.wall_nu;
-    const double rho0 = prm_.rho0;
     constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
     double dt_f = std::numeric_limits<double>::infinity();
     double dt_cv = std::numeric_limits<double>::infinity();
@@ -96,7 +94,6 @@ class WcsphForces {
       cells.for_each_candidate(i, [&](std::uint32_t j) {
         const double dx = x_i - s.x[j], dz = z_i - s.z[j];
         const double r2 = dx * dx + dz * dz;
-        const double dvx = vx_i - s.vx[j], dvz = vz_i - s.vz[j];
         if (s.kind[j] != kFluid) {
           // Repulsive wall particle j.
           const double nx = s.nx[j], nz = s.nz[j];
@@ -104,13 +101,14 @@ class WcsphForces {
           const double xi = dx * nz - dz * nx;  // along t = (n_z, −n_x)
           const double db = s.wall_db[j];
           if (psi > 0.0) {
+            const double dvx = vx_i - s.vx[j], dvz = vz_i - s.vz[j];
             const double vk2 = s.vx[j] * s.vx[j] + s.vz[j] * s.vz[j];
             const double f = wall_.magnitude(psi, xi, db, c_i, s.wall_eps_z[j], dvx * nx + dvz * nz, vk2);
             ax += f * nx;
             az += f * nz;
-            if (wall_nu4 > 0.0 && r2 < four_h2) {
-              const double lam = rho0 * prm_.dx * prm_.dx * wall_nu4 * kernel_.f(std::sqrt(r2)) * r2 /
-                                 ((rho_i + rho0) * (r2 + eta2));
+            if (wall_visc_.nu0 > 0.0 && r2 < four_h2) {
+              // Laminar-type wall viscosity; a wall particle has mass ρ0·dx² and density ρ0.
+              const double lam = wall_visc_.coefficient(s.m[j], kernel_.f(std::sqrt(r2)), r2, rho_i, s.rho[j]);
               ax += lam * dvx;
               az += lam * dvz;
             }
@@ -120,6 +118,7 @@ class WcsphForces {
           return;
         }
         if (r2 >= four_h2 || j == static_cast<std::uint32_t>(i)) return;
+        const double dvx = vx_i - s.vx[j], dvz = vz_i - s.vz[j];
         const double r = std::sqrt(r2);
         const double f = kernel_.f(r);  // ∇_a W_ab = f·r_ab
         const double m_j = s.m[j], rho_j = s.rho[j];
@@ -158,7 +157,6 @@ class WcsphForces {
       s.ax[i] = ax;
       s.az[i] = az;
       s.drho[i] = drho;
-      s.mu_max[i] = mu_max;
       if constexpr (kXsph) {
         s.ux[i] = vx_i + prm_.xsph_eps * uxs;
         s.uz[i] = vz_i + prm_.xsph_eps * uzs;
@@ -216,6 +214,7 @@ class WcsphForces {
  private:
   Kernel kernel_;
   Viscosity visc_;
+  LaminarViscosity wall_visc_;  // fluid–wall viscosity ν_wall (DESIGN.md §2, "An optional wall viscosity")
   TaitEos eos_;
   RepulsiveWall wall_;
   SphParams prm_;
