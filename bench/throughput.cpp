@@ -1,7 +1,8 @@
 // Throughput harness: runs shipped cases for a fixed number of steps on each thread count and prints
 // particle-steps per second (particles × steps / wall time of the time loop), all from one build in one
-// run. Usage: wavesph_throughput [--steps N] [--threads 1,2] [case …]   (cases by name, default
-// dam_break still_tank flume; --set-like overrides as case:key=value).
+// run. Usage: wavesph_throughput [--steps N] [--threads 1,2] [--set key=value …] [case …]   (cases by name, default
+// dam_break still_tank flume, or paths under cases/ without .toml, e.g. breakwater/case08; each
+// --set key=value applies to every case).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
