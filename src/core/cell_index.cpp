@@ -100,7 +100,47 @@ SortResult CellIndex::sort(Particles& s, const CellGrid& grid) {
     if (i == 0 || cell_[i - 1] != c) begin_[c] = static_cast<std::uint32_t>(i);
     end_[c] = static_cast<std::uint32_t>(i + 1);
   }
+  build_lists(s);
   return r;
+}
+
+void CellIndex::build_lists(const Particles& s) {
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
+  constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
+  const double cell2 = grid_.cell * grid_.cell;
+  list_count_.resize(static_cast<std::size_t>(n));
+  for (;;) {
+    list_.resize(static_cast<std::size_t>(n) * list_stride_);
+    std::uint32_t longest = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : longest)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+      std::uint32_t* out = list_.data() + i * list_stride_;
+      // Branch-free: every candidate is written, the count advances past the kept ones; the last slot is
+      // a spare that takes the writes once a list is full (then it is built again, longer).
+      const std::size_t cap = list_stride_ - 1;
+      std::size_t count = 0;
+      const double x_i = s.x[i], z_i = s.z[i];
+      const int c = static_cast<int>(cell_[i]);
+      const int cx = c % grid_.nx, cz = c / grid_.nx;
+      const int x_first = cx > 0 ? cx - 1 : 0, x_last = cx + 1 < grid_.nx ? cx + 1 : cx;
+      const int z_first = cz > 0 ? cz - 1 : 0, z_last = cz + 1 < grid_.nz ? cz + 1 : cz;
+      for (int jz = z_first; jz <= z_last; ++jz) {
+        for (int jx = x_first; jx <= x_last; ++jx) {
+          const int cj = jz * grid_.nx + jx;
+          for (std::uint32_t j = begin_[cj], e = end_[cj]; j < e; ++j) {
+            const double dx = x_i - s.x[j], dz = z_i - s.z[j];
+            const bool keep = s.kind[j] != kFluid || dx * dx + dz * dz < cell2;
+            out[std::min(count, cap)] = j;
+            count += keep;
+          }
+        }
+      }
+      list_count_[i] = static_cast<std::uint32_t>(count);
+      longest = std::max(longest, static_cast<std::uint32_t>(count));
+    }
+    if (longest <= list_stride_ - 1) return;
+    list_stride_ = longest + 17;  // denser than ever before: longer lists, built again
+  }
 }
 
 }  // namespace wavesph

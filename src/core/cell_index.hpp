@@ -51,27 +51,32 @@ class CellIndex {
   std::uint32_t begin(int c) const { return begin_[c]; }
   std::uint32_t end(int c) const { return end_[c]; }
 
-  // Calls f(j) for every particle j in the 3×3 cells around particle i's cell (i itself included).
+  // Calls f(j) for every candidate neighbour j of particle i (i itself included): the particles of the
+  // 3×3 cells around i's cell that are closer than one cell side or are not fluid (i's neighbour list,
+  // below), in cell order.
   template <class F>
   void for_each_candidate(std::size_t i, F&& f) const {
-    const int c = static_cast<int>(cell_[i]);
-    const int cx = c % grid_.nx, cz = c / grid_.nx;
-    const int x_first = cx > 0 ? cx - 1 : 0, x_last = cx + 1 < grid_.nx ? cx + 1 : cx;
-    const int z_first = cz > 0 ? cz - 1 : 0, z_last = cz + 1 < grid_.nz ? cz + 1 : cz;
-    for (int jz = z_first; jz <= z_last; ++jz) {
-      for (int jx = x_first; jx <= x_last; ++jx) {
-        const int cj = jz * grid_.nx + jx;
-        for (std::uint32_t j = begin_[cj], e = end_[cj]; j < e; ++j) f(j);
-      }
-    }
+    const std::uint32_t* j = list_.data() + i * list_stride_;
+    for (const std::uint32_t* e = j + list_count_[i]; j < e; ++j) f(*j);
   }
 
  private:
   std::uint32_t cell_row(double fz) const;
+  void build_lists(const Particles& s);
 
   CellGrid grid_;
   std::vector<std::uint32_t> cell_;         // linear cell index of each (sorted) particle
   std::vector<std::uint32_t> begin_, end_;  // particle range of each cell
+  // Neighbour lists, built by every sort: for each particle, the particles of its 3×3 cells that are
+  // closer than one cell side (2h + skin: every pair within 2h until the next sort, as the solver
+  // re-sorts before any particle has moved half the skin) or are not fluid (a wall particle acts
+  // through its normal distance, up to √(4h² + Δb²) away), in cell order: the passes see the same
+  // neighbours in the same order as from the cells, so the sums are the same bits, but skip the two
+  // thirds of the cells' particles beyond the support, whose unpredictable rejection dominated the
+  // passes once the particles leave the initial lattice (notes/performance.md). Fixed stride.
+  std::vector<std::uint32_t> list_;
+  std::vector<std::uint32_t> list_count_;  // entries of each particle's list
+  std::size_t list_stride_ = 48;
   std::vector<std::uint64_t> keys_;
   std::vector<std::uint32_t> perm_;
   RadixSort radix_;
