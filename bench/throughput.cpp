@@ -1,8 +1,11 @@
 // Throughput harness: runs shipped cases for a fixed number of steps on each thread count and prints
 // particle-steps per second (particles × steps / wall time of the time loop), all from one build in one
-// run. Usage: wavesph_throughput [--steps N] [--threads 1,2] [--set key=value …] [case …]   (cases by name, default
-// dam_break still_tank flume, or paths under cases/ without .toml, e.g. breakwater/case08; each
-// --set key=value applies to every case).
+// run. Usage: wavesph_throughput [--steps N] [--threads 1,2] [--warmup T] [--set key=value …] [case …]
+// (cases by name, default dam_break still_tank flume, or paths under cases/ without .toml, e.g.
+// breakwater/case08; each --set key=value applies to every case). --warmup T first runs the case to T
+// seconds of simulated time and measures the N steps after it, each thread count resumed from the same
+// checkpoint: the initial lattice is not the state a run spends its time in (its regular neighbour
+// pattern is cheaper, notes/performance.md).
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +19,7 @@
 int main(int argc, char** argv) {
   using namespace wavesph;
   std::uint64_t steps = 2000;
+  double warmup = 0;
   std::vector<int> threads{1, 2};
   std::vector<std::string> cases;
   std::vector<std::string> sets;
@@ -27,6 +31,8 @@ int main(int argc, char** argv) {
       threads.clear();
       std::stringstream ss(argv[++i]);
       for (std::string t; std::getline(ss, t, ',');) threads.push_back(std::stoi(t));
+    } else if (a == "--warmup" && i + 1 < argc) {
+      warmup = std::stod(argv[++i]);
     } else if (a == "--set" && i + 1 < argc) {
       sets.emplace_back(argv[++i]);
     } else {
@@ -39,6 +45,17 @@ int main(int argc, char** argv) {
               "particle-steps/s");
   for (const std::string& name : cases) {
     const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/" + name + ".toml", sets);
+    std::filesystem::path warm;
+    std::uint64_t warm_steps = 0;
+    if (warmup > 0) {
+      RunOptions w;
+      warm = out / (name + "_warm");
+      w.out_dir = warm.string();
+      w.end_time = warmup;
+      w.overwrite = true;
+      w.console = nullptr;
+      warm_steps = run_case(c, w).clock.step;
+    }
     for (int t : threads) {
       RunOptions opt;
       opt.out_dir = (out / (name + "_" + std::to_string(t))).string();
@@ -46,9 +63,17 @@ int main(int argc, char** argv) {
       opt.max_steps = steps;
       opt.overwrite = true;
       opt.console = nullptr;
-      const RunSummary s = run_case(c, opt);
+      RunSummary s;
+      if (warmup > 0) {
+        std::filesystem::remove_all(opt.out_dir);
+        std::filesystem::copy(warm, opt.out_dir, std::filesystem::copy_options::recursive);
+        s = resume_run(opt);
+      } else {
+        s = run_case(c, opt);
+      }
       std::printf("%-12s %9zu %8d %8llu %10.2f %16.3e\n", name.c_str(), s.n_fluid + s.n_wall, s.threads,
-                  static_cast<unsigned long long>(s.clock.step), s.wall_seconds, s.particle_steps_per_second);
+                  static_cast<unsigned long long>(s.clock.step - warm_steps), s.wall_seconds,
+                  s.particle_steps_per_second);
     }
   }
   std::filesystem::remove_all(out);
