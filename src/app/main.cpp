@@ -93,11 +93,13 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   fmt::print("expected dt     {:.4g} s (CFL·h/c0; the run adapts it)\n", dt_cv);
   fmt::print("time.end        {:g} s → about {:.0f} steps, {:.3g} particle-steps ({} force evaluations each)\n",
              c.t_end, steps, steps * (sc.n_fluid + sc.n_wall), evals);
-  // A rough guide, not a promise: about the flume case's measured rate on this project's 2-core machine
-  // (bench/throughput, session 4: 1.95·10⁶ on 1 thread, 3.3·10⁶ on 2); the run prints its own rate and ETA.
+  // A rough guide, not a promise: the rate per thread measured on this project's 2-core machine once the
+  // particles have left the initial lattice (bench/throughput --warmup, session 5, 2 threads: the flume
+  // at H/6 3.1·10⁶, the dam break 3.5·10⁶); the run prints its own rate and ETA.
   constexpr double kRatePerThread = 1.6e6;  // [particle-steps/s per thread]
-  // The kernel gradient correction costs about 1.6 times the time per step (measured, issue-2 note).
-  const double rate = kRatePerThread / (p.kernel_correction ? 1.6 : 1.0);
+  // The kernel gradient correction's own pass costs about 1.5 times the time per step (the same
+  // measurement: the dam break 3.5·10⁶ without, 2.2·10⁶ with it).
+  const double rate = kRatePerThread / (p.kernel_correction ? 1.5 : 1.0);
   const int threads = resolve_threads(0);
   fmt::print("wall time       about {} on {} threads (at ~{:.2g} particle-steps/s per thread)\n",
              Progress::format_duration(steps * (sc.n_fluid + sc.n_wall) / (rate * threads)), threads, rate);

@@ -68,8 +68,10 @@ class CellIndex {
   std::vector<std::uint32_t> cell_;         // linear cell index of each (sorted) particle
   std::vector<std::uint32_t> begin_, end_;  // particle range of each cell
   // Neighbour lists, built by every sort: for each particle, the particles of its 3×3 cells that are
-  // closer than one cell side (2h + skin: every pair within 2h until the next sort, as the solver
-  // re-sorts before any particle has moved half the skin) or are not fluid (a wall particle acts
+  // closer than one cell side (2h + skin: every pair within 2h at both force evaluations of a step, as
+  // the solver re-sorts when a particle would move more than half the skin before the second; after
+  // the corrector's full step that no longer holds, so between steps search the cells, as
+  // free_surface.hpp does) or are not fluid (a wall particle acts
   // through its normal distance, up to √(4h² + Δb²) away), in cell order: the passes see the same
   // neighbours in the same order as from the cells, so the sums are the same bits, but skip the two
   // thirds of the cells' particles beyond the support, whose unpredictable rejection dominated the
