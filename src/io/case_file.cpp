@@ -17,7 +17,7 @@ namespace {
 constexpr std::string_view kFilterNames[] = {"shepard", "none"};
 constexpr std::string_view kDiffusionForms[] = {"fourtakas", "antuono"};  // density_diffusion.hpp
 constexpr std::string_view kShapeNames[] = {"rectangle", "polygon", "below_level"};
-constexpr std::string_view kDepthFactorNames[] = {"still_water", "pressure", "none"};  // WallSpec::DepthFactor
+constexpr std::string_view kDepthFactorNames[] = {"still_water", "pressure", "pressure_only", "none"};  // WallSpec::DepthFactor
 
 void read_case_section(TomlSection sec, Case& c) {
   c.name = sec.text("name", std::filesystem::path(c.file).stem().string());
@@ -119,9 +119,10 @@ void read_geometry(TomlSection sec, Case& c) {
     spec.name = w.text("name", fmt::format("wall{}", c.walls.size() + 1));
     spec.closed = w.flag("closed", false);
     const std::string factor = w.choice("depth_factor", kDepthFactorNames, "still_water");
-    spec.depth_factor = factor == "pressure" ? WallSpec::DepthFactor::kPressure
-                        : factor == "none"   ? WallSpec::DepthFactor::kNone
-                                             : WallSpec::DepthFactor::kStillWater;
+    spec.depth_factor = factor == "pressure"        ? WallSpec::DepthFactor::kPressure
+                        : factor == "pressure_only" ? WallSpec::DepthFactor::kPressureOnly
+                        : factor == "none"          ? WallSpec::DepthFactor::kNone
+                                                    : WallSpec::DepthFactor::kStillWater;
     spec.points = w.points("points", 2);
     read_polyline(w, spec.points, spec.closed, "points");
     spec.where = w.where();

@@ -21,8 +21,9 @@ struct WallSpec {
   std::string where;          // "FILE:LINE" of its table, for errors
   // ε(z) of the repulsive force: kStillWater as DESIGN.md §2 has it (from the wall particle's depth below
   // the still-water level); kPressure the larger of that and the fluid particle's own pressure
-  // (repulsive_wall.hpp); kNone ε(z) = 1 over the whole wall.
-  enum class DepthFactor { kStillWater, kPressure, kNone } depth_factor = DepthFactor::kStillWater;
+  // (repulsive_wall.hpp); kPressureOnly the fluid particle's pressure alone, for flows without a still-water
+  // level (the dam break); kNone ε(z) = 1 over the whole wall.
+  enum class DepthFactor { kStillWater, kPressure, kPressureOnly, kNone } depth_factor = DepthFactor::kStillWater;
 };
 
 struct FluidSpec {

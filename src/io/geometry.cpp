@@ -236,10 +236,14 @@ Scene build_scene(const Case& c) {
     const std::size_t first = sc.particles.size();
     add_wall(sc.particles, w, paddle ? Kind::kPiston : caisson ? Kind::kCaisson : Kind::kWall, c.wall_spacing,
              wall_mass, c.sph.rho0);
+    using F = WallSpec::DepthFactor;
     for (std::size_t k = first; k < sc.particles.size(); ++k) {
-      const bool none = w.depth_factor == WallSpec::DepthFactor::kNone;
-      sc.particles.wall_eps_z[k] = none ? 1.0 : wall_depth_factor(sc.particles.z[k], z_swl, sc.sph.depth);
-      sc.particles.wall_eps_p[k] = w.depth_factor == WallSpec::DepthFactor::kPressure ? 1.0 : 0.0;
+      // ε(z) is the larger of wall_eps_z and, where wall_eps_p = 1, the pressure's factor
+      // (pressure_depth_factor): "pressure_only" keeps of the still-water factor only its surface value.
+      sc.particles.wall_eps_z[k] = w.depth_factor == F::kNone           ? 1.0
+                                   : w.depth_factor == F::kPressureOnly ? kSurfaceDepthFactor
+                                                                        : wall_depth_factor(sc.particles.z[k], z_swl, sc.sph.depth);
+      sc.particles.wall_eps_p[k] = w.depth_factor == F::kPressure || w.depth_factor == F::kPressureOnly ? 1.0 : 0.0;
     }
   }
   sc.n_wall = sc.particles.size() - sc.n_fluid;

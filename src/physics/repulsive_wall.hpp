@@ -34,6 +34,10 @@ inline double wall_depth_factor(double z, double z_swl, double depth) {
 // particle's depth over ρ0 g d: it holds the fluid at rest, but under a crest, or where the paddle pushes,
 // the wall holds more than that, and with the still-water factor the fluid there crowds into the wall and
 // the wave loses height (notes/flume_decay.md §8). on = 0 gives eps_z unchanged.
+// With eps_z = kSurfaceDepthFactor (`depth_factor = "pressure_only"`) the factor is the pressure's alone: for
+// a flow that has no still water to take a depth from. In the dam break the column's pressure falls far below
+// hydrostatic as soon as it is released (to 0.37 ρ0 g d at the centre of the bed); a bed that keeps holding
+// the hydrostatic load lifts the column off itself and delays its fall (notes/dam_break.md).
 inline double pressure_depth_factor(double eps_z, double on, double p_a, double inv_rho_g_d) {
   return std::max(eps_z, on * std::min(1.0, kSurfaceDepthFactor + p_a * inv_rho_g_d));
 }

@@ -252,7 +252,8 @@ TEST(CaseFile, WavemakerAndGauges) {
 
 // The walls' depth factor ε(z) (DESIGN.md §2): 0.02 above the still water, 0.02 + D/d below it, 1 next to
 // the bed; per wall, `depth_factor = "none"` gives it the full repulsion over its whole height and
-// `"pressure"` lets ε follow the fluid's pressure where that is larger (wall_eps_p = 1).
+// `"pressure"` lets ε follow the fluid's pressure where that is larger (wall_eps_p = 1), `"pressure_only"`
+// lets the pressure alone set it (wall_eps_z = 0.02, wall_eps_p = 1).
 TEST(CaseFile, WallDepthFactorIsChosenPerWall) {
   struct Eps {
     double z, eps_z, eps_p;
@@ -283,8 +284,13 @@ TEST(CaseFile, WallDepthFactorIsChosenPerWall) {
     EXPECT_DOUBLE_EQ(e.eps_z, still_water(e.z)) << "z = " << e.z;
     EXPECT_EQ(e.eps_p, 1.0);
   }
+  const Scene only = build_scene(parse_case(kFlume, "flume.toml", {"geometry.wall[1].depth_factor=\"pressure_only\""}));
+  for (const Eps& e : eps_of(only, Kind::kPiston)) {
+    EXPECT_EQ(e.eps_z, 0.02) << "z = " << e.z;
+    EXPECT_EQ(e.eps_p, 1.0);
+  }
   // The other walls keep theirs.
-  for (const Scene* sc : {&off, &pressure}) {
+  for (const Scene* sc : {&off, &pressure, &only}) {
     double tank_min = 1.0, tank_p = 0.0;
     for (const Eps& e : eps_of(*sc, Kind::kWall)) {
       tank_min = std::min(tank_min, e.eps_z);

@@ -39,5 +39,15 @@ TEST(RepulsiveWall, PressureDepthFactorTakesTheLargerAndAtMostOne) {
   EXPECT_DOUBLE_EQ(pressure_depth_factor(eps_z, 0.0, p_crest, kInvRhoGD), eps_z);
 }
 
+TEST(RepulsiveWall, PressureOnlyDepthFactorFollowsThePressureBothWays) {
+  // `depth_factor = "pressure_only"`: eps_z is the surface value, so the pressure alone sets the factor,
+  // down to the surface value and no lower.
+  const double eps_z = kSurfaceDepthFactor;
+  EXPECT_DOUBLE_EQ(pressure_depth_factor(eps_z, 1.0, kRho0 * kG * 0.05, kInvRhoGD), 0.02 + 0.05 / kD);
+  EXPECT_DOUBLE_EQ(pressure_depth_factor(eps_z, 1.0, 0.0, kInvRhoGD), 0.02);
+  EXPECT_DOUBLE_EQ(pressure_depth_factor(eps_z, 1.0, -500.0, kInvRhoGD), 0.02);
+  EXPECT_DOUBLE_EQ(pressure_depth_factor(eps_z, 1.0, 1e5, kInvRhoGD), 1.0);
+}
+
 }  // namespace
 }  // namespace wavesph

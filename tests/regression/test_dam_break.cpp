@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "io/hdf5_snapshot.hpp"
+#include "physics/kernels.hpp"  // kPi
 #include "run_helpers.hpp"
 
 namespace wavesph {
@@ -40,10 +41,14 @@ TEST(DamBreak, SurgeFrontAndColumnHeightFollowMartinMoyce) {
   const Csv height = read_csv(std::string(WAVESPH_SOURCE_DIR) + "/tests/data/martin_moyce_1952_n2_height.csv");
 
   // Surge front: the rightmost fluid particle, from the centre line. Tolerance: 10 % of Z (issue 2).
-  // Issue 2 asks for it from T = 1. Measured: the SPH front leads the experiment by 22 % at T = 1.19,
-  // falling to 10 % at T ≈ 1.9, at a/20 and a/40 alike, with or without a wall behind the column: it is
-  // the experiment's slow start (the gate), not resolution or walls. So the 10 % is asserted from T = 2,
-  // and the early figure is printed; the issue-2 note reports both.
+  // Issue 2 asks for it from T = 1. Measured (notes/dam_break.md): the SPH front leads the experiment by
+  // 15 % at T = 1.19, falling to 10 % at T ≈ 1.8, at a/20, a/40 and a/80 alike (17 % at T = 1.19 at a/80),
+  // for sound-speed coefficients 16 to 40, with artificial viscosity or δ-SPH. The lead is a thin sheet
+  // of fluid at the toe, free to slide on a free-slip bed; the experiment's column was 57 mm wide, its toe a
+  // few mm thick, where bed friction and surface tension act (the 2.6 times larger column of K&O runs 4–6 %
+  // ahead of it for T < 1.6). Finer resolutions lead more, not less (largest error from T = 2: 8.3 % at a/20,
+  // 10.5 % at a/40, 12.3 % at a/80). So the 10 % is asserted from T = 2 at this resolution and the early
+  // figure is printed; issue 2 stays open on it.
   std::vector<double> T, Z;
   for (std::size_t i = 0; i < diag.rows(); ++i) {
     T.push_back(diag["t"][i] * std::sqrt(2 * kG / kA));
@@ -87,6 +92,50 @@ TEST(DamBreak, SurgeFrontAndColumnHeightFollowMartinMoyce) {
   }
   std::printf("[dam break] column height: largest relative error for tau <= %.2f: %.1f %%\n", tau.back(),
               100 * worst_h);
+}
+
+// The column's first fall against the incompressible release (potential flow at t = 0+). At rest the bed
+// holds the column's whole weight; at t = 0+ the pressure p solves ∇²p = 0 in |x| < a, 0 < z < 2a, with
+// p = 0 on the free sides and top and ∂p/∂z = −ρg on the bed (no vertical acceleration there). As a cosine
+// series in x, k_n = (2n+1)π/(2a):
+//   p = ρg Σ 4(−1)ⁿ/((2n+1)π k_n) · cos(k_n x) · sinh(k_n(2a − z))/cosh(2a k_n),
+// and the bed's force ∫p(x, 0) dx = ρg a² (32/π³) Σ tanh((2n+1)π)/(2n+1)³ is 0.2704 of the weight ρg·4a²:
+// the centre of mass starts falling at (1 − 0.2704) g, so z_cm(t) − z_cm(0) → −½(1 − 0.2704) g t² as t → 0.
+// This tests what the bed holds once the column is released, before the flow has moved far: the lowest
+// row's pressure drops at once to well below hydrostatic (0.37 ρg·2a at the centre).
+TEST(DamBreak, ColumnStartsToFallAsTheIncompressibleRelease) {
+  double sum = 0;
+  for (int n = 0; n < 50; ++n) sum += std::tanh((2 * n + 1) * kPi) / std::pow(2 * n + 1, 3);
+  const double bed_share = 8 * sum / (kPi * kPi * kPi);
+  EXPECT_NEAR(bed_share, 0.2704, 1e-4);
+
+  // 30 ms, T = t√(2g/a) = 0.56: the front has moved 0.2a, the column's top 1 % of its height.
+  constexpr double kT = 0.03;
+  const double ideal = 0.5 * (1 - bed_share) * kG * kT * kT;  // the fall of the centre of mass [m]
+  auto fall = [&](const std::string& dx, const std::string& name) {
+    const Case c = shipped_case("dam_break", {"resolution.dx=" + dx, "output.snapshot_interval=0",
+                                              "output.series_interval=0.0005", "time.end=0.0305"});
+    run_quiet(c, name, 0);
+    const Csv diag = read_csv(std::string(WAVESPH_TEST_OUTPUT) + "/" + name + "/series/diagnostics.csv");
+    std::vector<double> t, z_cm;  // z_cm = e_pot/(M g)
+    for (std::size_t i = 0; i < diag.rows(); ++i) {
+      t.push_back(diag["t"][i]);
+      z_cm.push_back(diag["e_pot"][i] / (diag["mass"][i] * kG));
+    }
+    return (z_cm.front() - interp(t, z_cm, kT)) / ideal;
+  };
+  // Measured (fall over the ideal): 0.851 at a/20, 0.915 at a/40, 0.964 at a/80, the same to 1 % for a
+  // sound-speed coefficient of 16, 40 or 80: the gap is the wall's layer, about h thick, and closes at first
+  // order in dx. With DESIGN.md §2's still-water factor on the bed the column falls 0.53 (a/20) and 0.71
+  // (a/40) of the ideal: the bed keeps pushing with the hydrostatic load and lifts the column off itself.
+  // Tolerance: 20 % of the fall, i.e. a bed holding up to 0.27 + 0.2·0.73 = 0.42 of the weight at release.
+  const double coarse = fall("2.8575e-3", "dam_break_release_a20");
+  const double fine = fall("1.42875e-3", "dam_break_release_a40");
+  std::printf("[dam break] fall of the centre of mass at t = 30 ms over the incompressible release: %.3f at a/20, "
+              "%.3f at a/40\n", coarse, fine);
+  EXPECT_NEAR(coarse, 1.0, 0.20);
+  EXPECT_NEAR(fine, 1.0, 0.20);
+  EXPECT_LT(std::abs(fine - 1.0), std::abs(coarse - 1.0));  // it converges
 }
 
 }  // namespace
