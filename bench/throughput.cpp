@@ -25,6 +25,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::printf(
+          "Usage: wavesph_throughput [--steps N] [--threads 1,2] [--warmup T] [--set key=value ...] [case ...]\n"
+          "Runs each case for N steps (default 2000) on each thread count and prints particle-steps per second.\n"
+          "Cases are names under cases/ without .toml (default: dam_break still_tank flume; e.g. breakwater/case08).\n"
+          "--warmup T runs the case to T s of simulated time first and measures the N steps after it.\n");
+      return 0;
+    }
     if (a == "--steps" && i + 1 < argc) {
       steps = std::stoull(argv[++i]);
     } else if (a == "--threads" && i + 1 < argc) {
