@@ -67,20 +67,19 @@ def plot_last_snapshot(run, out):
     fig.savefig(os.path.join(out, "particles.png"), dpi=90)
 
 
-def plot_dam_break(run, out, a, x0, dx):
-    """a: column width, x0: the back wall (the centre line of the symmetric column)."""
+def dam_break_geometry(case):
+    """The column's half-width a and its centre line x0 (the experiment's back wall), and dx."""
+    fluid = case["geometry"]["fluid"][0]
+    lo, hi = fluid["min"][0], fluid["max"][0]
+    return 0.5 * (hi - lo), 0.5 * (hi + lo), case["resolution"]["dx"]
+
+
+def dam_break_series(run, a, x0, dx):
+    """The measures of tests/regression/test_dam_break.cpp: the surge front Z(T) (the rightmost fluid
+    particle from the centre line, over a; T = t√(2g/a)) and the column height η(τ) (the highest fluid
+    particle within dx of the centre line, over 2a; τ = t√(g/a), from the snapshots)."""
     d = read_csv(os.path.join(run, "series", "diagnostics.csv"))
-    mm = read_csv(os.path.join(DATA, "martin_moyce_1952_n2.csv"))
-    ko = read_csv(os.path.join(DATA, "koshizuka_oka_1996.csv"))
-    mh = read_csv(os.path.join(DATA, "martin_moyce_1952_n2_height.csv"))
-    fig, ax = plt.subplots(1, 2, figsize=(12, 5))
-    ax[0].plot(d["t"] * np.sqrt(2 * G / a), (d["x_max"] - x0) / a, label="wavesph")
-    ax[0].plot(mm["T"], mm["Z"], "o", label="Martin & Moyce 1952")
-    ax[0].plot(ko["T"], ko["Z"], "s", mfc="none", label="Koshizuka & Oka 1996")
-    ax[0].set_xlabel("T = t √(2g/a)")
-    ax[0].set_ylabel("Z = x_front / a")
-    ax[0].set_xlim(0, 3.6)
-    ax[0].legend()
+    T, Z = d["t"] * np.sqrt(2 * G / a), (d["x_max"] - x0) / a
     tau, eta = [], []
     for s in snapshots(run):
         with h5py.File(s) as f:
@@ -88,6 +87,23 @@ def plot_dam_break(run, out, a, x0, dx):
             sel = (kind == 0) & (np.abs(x - x0) < dx)
             tau.append(f.attrs["time"] * np.sqrt(G / a))
             eta.append(z[sel].max() / (2 * a) if sel.any() else np.nan)
+    return T, Z, np.array(tau), np.array(eta)
+
+
+def plot_dam_break(run, out, a, x0, dx):
+    """a: column width, x0: the back wall (the centre line of the symmetric column)."""
+    T, Z, tau, eta = dam_break_series(run, a, x0, dx)
+    mm = read_csv(os.path.join(DATA, "martin_moyce_1952_n2.csv"))
+    ko = read_csv(os.path.join(DATA, "koshizuka_oka_1996.csv"))
+    mh = read_csv(os.path.join(DATA, "martin_moyce_1952_n2_height.csv"))
+    fig, ax = plt.subplots(1, 2, figsize=(12, 5))
+    ax[0].plot(T, Z, label="wavesph")
+    ax[0].plot(mm["T"], mm["Z"], "o", label="Martin & Moyce 1952")
+    ax[0].plot(ko["T"], ko["Z"], "s", mfc="none", label="Koshizuka & Oka 1996")
+    ax[0].set_xlabel("T = t √(2g/a)")
+    ax[0].set_ylabel("Z = x_front / a")
+    ax[0].set_xlim(0, 3.6)
+    ax[0].legend()
     ax[1].plot(tau, eta, "-", label="wavesph")
     ax[1].plot(mh["tau"], mh["eta"], "o", label="Martin & Moyce 1952")
     ax[1].set_xlabel("τ = t √(g/a)")
@@ -139,9 +155,7 @@ def main():
     plot_last_snapshot(run, out)
     plot_flume(run, out, case)
     if case["case"]["name"] == "dam_break":
-        fluid = case["geometry"]["fluid"][0]
-        lo, hi = fluid["min"][0], fluid["max"][0]
-        plot_dam_break(run, out, 0.5 * (hi - lo), 0.5 * (hi + lo), case["resolution"]["dx"])
+        plot_dam_break(run, out, *dam_break_geometry(case))
     print(f"plots in {out}/")
 
 
