@@ -17,7 +17,7 @@ runs=()
 for n in 20 40 80; do
   dx=$($py -c "print($a / $n)")
   $exe run cases/dam_break.toml -o "$out/a$n" --overwrite --threads "$threads" --set resolution.dx="$dx" \
-    --set output.snapshot_interval=0.002 --set output.series_interval=0.0005 --set time.end="$end"
+    --set output.snapshot_interval=0.002 --set output.series_interval=0.001 --set time.end="$end"
   $py scripts/plot_run.py "$out/a$n" >/dev/null
   runs+=("$out/a$n")
 done

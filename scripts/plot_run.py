@@ -91,7 +91,7 @@ def dam_break_series(run, a, x0, dx):
 
 
 def plot_dam_break(run, out, a, x0, dx):
-    """a: column width, x0: the back wall (the centre line of the symmetric column)."""
+    """a: the column's half-width (M&M's column width), x0: the back wall (the symmetric column's centre line)."""
     T, Z, tau, eta = dam_break_series(run, a, x0, dx)
     mm = read_csv(os.path.join(DATA, "martin_moyce_1952_n2.csv"))
     ko = read_csv(os.path.join(DATA, "koshizuka_oka_1996.csv"))

@@ -42,8 +42,8 @@ TEST(DamBreak, SurgeFrontAndColumnHeightFollowMartinMoyce) {
 
   // Surge front: the rightmost fluid particle, from the centre line. Tolerance: 10 % of Z (issue 2).
   // Issue 2 asks for it from T = 1. Measured (notes/dam_break.md): the SPH front leads the experiment by
-  // 15 % at T = 1.19, falling to 10 % at T ≈ 1.8, at a/20, a/40 and a/80 alike (17 % at T = 1.19 at a/80),
-  // for sound-speed coefficients 16 to 40, with artificial viscosity or δ-SPH. The lead is a thin sheet
+  // 15 % at T = 1.19, falling to 10 % at T ≈ 1.8 (a/20; later at finer resolutions, 17 % at T = 1.19 at
+  // a/80), the same for sound-speed coefficients 16 to 40, with artificial viscosity or δ-SPH. The lead is a thin sheet
   // of fluid at the toe, free to slide on a free-slip bed; the experiment's column was 57 mm wide, its toe a
   // few mm thick, where bed friction and surface tension act (the 2.6 times larger column of K&O runs 4–6 %
   // ahead of it for T < 1.6). Finer resolutions lead more, not less (largest error from T = 2: 8.3 % at a/20,
@@ -109,13 +109,13 @@ TEST(DamBreak, ColumnStartsToFallAsTheIncompressibleRelease) {
   const double bed_share = 8 * sum / (kPi * kPi * kPi);
   EXPECT_NEAR(bed_share, 0.2704, 1e-4);
 
-  // 30 ms, T = t√(2g/a) = 0.56: the front has moved 0.2a, the column's top 1 % of its height.
+  // 30 ms, T = t√(2g/a) = 0.56: the front has moved 0.2a, the column's top about 3 % of its height.
   constexpr double kT = 0.03;
   const double ideal = 0.5 * (1 - bed_share) * kG * kT * kT;  // the fall of the centre of mass [m]
   auto fall = [&](const std::string& dx, const std::string& name) {
     const Case c = shipped_case("dam_break", {"resolution.dx=" + dx, "output.snapshot_interval=0",
                                               "output.series_interval=0.0005", "time.end=0.0305"});
-    run_quiet(c, name, 0);
+    EXPECT_EQ(run_quiet(c, name, 0).clock.n_lost, 0u);
     const Csv diag = read_csv(std::string(WAVESPH_TEST_OUTPUT) + "/" + name + "/series/diagnostics.csv");
     std::vector<double> t, z_cm;  // z_cm = e_pot/(M g)
     for (std::size_t i = 0; i < diag.rows(); ++i) {
@@ -125,10 +125,10 @@ TEST(DamBreak, ColumnStartsToFallAsTheIncompressibleRelease) {
     return (z_cm.front() - interp(t, z_cm, kT)) / ideal;
   };
   // Measured (fall over the ideal): 0.851 at a/20, 0.915 at a/40, 0.964 at a/80, the same to 1 % for a
-  // sound-speed coefficient of 16, 40 or 80: the gap is the wall's layer, about h thick, and closes at first
-  // order in dx. With DESIGN.md §2's still-water factor on the bed the column falls 0.53 (a/20) and 0.71
+  // sound-speed coefficient of 16, 40 or 80: the gap is the wall's layer, up to 2h thick, and closes at first
+  // order in dx (extrapolated, about 1.01: the ideal's own error at 30 ms, from the terms after t², is small). With DESIGN.md §2's still-water factor on the bed the column falls 0.53 (a/20) and 0.71
   // (a/40) of the ideal: the bed keeps pushing with the hydrostatic load and lifts the column off itself.
-  // Tolerance: 20 % of the fall, i.e. a bed holding up to 0.27 + 0.2·0.73 = 0.42 of the weight at release.
+  // Tolerance: 20 % of the fall, i.e. a bed holding up to 0.27 + 0.2·0.73 = 0.42 of the weight on average over the first 30 ms.
   const double coarse = fall("2.8575e-3", "dam_break_release_a20");
   const double fine = fall("1.42875e-3", "dam_break_release_a40");
   std::printf("[dam break] fall of the centre of mass at t = 30 ms over the incompressible release: %.3f at a/20, "
