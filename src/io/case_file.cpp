@@ -118,6 +118,7 @@ void read_geometry(TomlSection sec, Case& c) {
     WallSpec spec;
     spec.name = w.text("name", fmt::format("wall{}", c.walls.size() + 1));
     spec.closed = w.flag("closed", false);
+    w.upgrade_flag("depth_factor", "still_water", "none");  // a boolean until session 6 (true: the default)
     const std::string factor = w.choice("depth_factor", kDepthFactorNames, "still_water");
     spec.depth_factor = factor == "pressure"        ? WallSpec::DepthFactor::kPressure
                         : factor == "pressure_only" ? WallSpec::DepthFactor::kPressureOnly

@@ -108,6 +108,13 @@ std::string TomlSection::choice(std::string_view key, std::span<const std::strin
   return v;
 }
 
+void TomlSection::upgrade_flag(std::string_view key, std::string_view if_true, std::string_view if_false) {
+  toml::node* n = table_.get(key);
+  if (!n || !n->is_boolean()) return;
+  const bool on = n->value<bool>().value();
+  table_.insert_or_assign(key, std::string(on ? if_true : if_false));
+}
+
 Point TomlSection::point(std::string_view key) {
   toml::node* n = lookup(key, true);
   const toml::array* a = n->as_array();

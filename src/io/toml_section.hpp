@@ -29,6 +29,9 @@ class TomlSection {
   std::string choice(std::string_view key, std::span<const std::string_view> options,
                      std::optional<std::string_view> fallback = std::nullopt);
   std::optional<double> optional_real(std::string_view key);
+  // A key that earlier versions wrote as a boolean and that is now a choice: true and false become the
+  // named values in place, so that the resolved case of an older run (its case.toml) still reads.
+  void upgrade_flag(std::string_view key, std::string_view if_true, std::string_view if_false);
   Point point(std::string_view key);
   std::vector<Point> points(std::string_view key, std::size_t min_count);
   bool has(std::string_view key) const { return table_.contains(key); }

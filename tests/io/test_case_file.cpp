@@ -303,6 +303,18 @@ TEST(CaseFile, WallDepthFactorIsChosenPerWall) {
                  "expected one of");
 }
 
+// Until session 6 depth_factor was a boolean (true, the default: the still-water factor; false: ε(z) = 1),
+// and runs made then carry it in their case.toml, which `analyze` and `check` read: it still reads, as
+// the choice it meant, and the resolved case then holds the choice.
+TEST(CaseFile, WallDepthFactorOfEarlierVersionsStillReads) {
+  for (const auto& [flag, meant] : {std::pair{"true", "still_water"}, std::pair{"false", "none"}}) {
+    const Case old = parse_case(kFlume, "flume.toml", {std::string("geometry.wall[1].depth_factor=") + flag});
+    const Case now = parse_case(kFlume, "flume.toml", {std::string("geometry.wall[1].depth_factor=\"") + meant + "\""});
+    EXPECT_EQ(old.walls[1].depth_factor, now.walls[1].depth_factor) << flag;
+    EXPECT_NE(resolved_toml(old).find(std::string("depth_factor = '") + meant + "'"), std::string::npos) << flag;
+  }
+}
+
 TEST(CaseFile, SyntaxErrorNamesTheLine) {
   const std::string m = error_of(edit("dx = 0.01", "dx = = 0.01"));
   ASSERT_FALSE(m.empty());
