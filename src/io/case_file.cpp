@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -120,10 +121,9 @@ void read_geometry(TomlSection sec, Case& c) {
     spec.closed = w.flag("closed", false);
     w.upgrade_flag("depth_factor", "still_water", "none");  // a boolean until session 6 (true: the default)
     const std::string factor = w.choice("depth_factor", kDepthFactorNames, "still_water");
-    spec.depth_factor = factor == "pressure"        ? WallSpec::DepthFactor::kPressure
-                        : factor == "pressure_only" ? WallSpec::DepthFactor::kPressureOnly
-                        : factor == "none"          ? WallSpec::DepthFactor::kNone
-                                                    : WallSpec::DepthFactor::kStillWater;
+    // kDepthFactorNames lists the enum's values in its order.
+    spec.depth_factor = static_cast<WallSpec::DepthFactor>(
+        std::find(std::begin(kDepthFactorNames), std::end(kDepthFactorNames), factor) - std::begin(kDepthFactorNames));
     spec.points = w.points("points", 2);
     read_polyline(w, spec.points, spec.closed, "points");
     spec.where = w.where();

@@ -237,13 +237,15 @@ Scene build_scene(const Case& c) {
     add_wall(sc.particles, w, paddle ? Kind::kPiston : caisson ? Kind::kCaisson : Kind::kWall, c.wall_spacing,
              wall_mass, c.sph.rho0);
     using F = WallSpec::DepthFactor;
+    const bool follows_pressure = w.depth_factor == F::kPressure || w.depth_factor == F::kPressureOnly;
     for (std::size_t k = first; k < sc.particles.size(); ++k) {
       // ε(z) is the larger of wall_eps_z and, where wall_eps_p = 1, the pressure's factor
       // (pressure_depth_factor): "pressure_only" keeps of the still-water factor only its surface value.
+      const double still_water = wall_depth_factor(sc.particles.z[k], z_swl, sc.sph.depth);
       sc.particles.wall_eps_z[k] = w.depth_factor == F::kNone           ? 1.0
                                    : w.depth_factor == F::kPressureOnly ? kSurfaceDepthFactor
-                                                                        : wall_depth_factor(sc.particles.z[k], z_swl, sc.sph.depth);
-      sc.particles.wall_eps_p[k] = w.depth_factor == F::kPressure || w.depth_factor == F::kPressureOnly ? 1.0 : 0.0;
+                                                                        : still_water;
+      sc.particles.wall_eps_p[k] = follows_pressure ? 1.0 : 0.0;
     }
   }
   sc.n_wall = sc.particles.size() - sc.n_fluid;
