@@ -8,15 +8,18 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <complex>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <utility>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "core/error.hpp"
 #include "io/analyze_plots_script.hpp"
@@ -166,6 +169,26 @@ void analyze_variants(RunAnalysis& r, const CsvTable& v) {
   }
 }
 
+// RunAnalysis::incident: the first harmonic at each gauge on the flat bed, then the least-squares separation.
+void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
+  const std::vector<double>& t = g["t"];
+  if (t.empty() || t.back() - r.options.t_from < 2 * r.period) return;
+  const double omega = 2 * std::numbers::pi / r.period, k = 2 * std::numbers::pi / r.length;
+  std::vector<double> xs;
+  std::vector<std::complex<double>> zs;
+  for (const GaugeHeights& h : r.gauges) {
+    if (!std::isfinite(h.x)) continue;
+    const double depth = r.z_swl - bed_z_at(c.walls, h.x, r.z_swl);
+    if (!(std::abs(depth - r.depth) <= RunAnalysis::kFlatBed * r.depth)) continue;
+    const Harmonic a = fit_harmonic(t, g[h.name], omega, r.options.t_from, t.back());
+    xs.push_back(h.x);
+    zs.push_back(std::polar(a.amplitude, -a.phase));
+    r.separation_gauges.push_back(h.name);
+  }
+  r.incident = separate_incident_reflected(xs, zs, k);
+  if (!r.incident) r.separation_gauges.clear();
+}
+
 void analyze_gauges(RunAnalysis& r, const CsvTable& g, const Case& c) {
   for (const std::string& name : g.columns) {
     if (name == "t") continue;
@@ -193,6 +216,7 @@ void analyze_gauges(RunAnalysis& r, const CsvTable& g, const Case& c) {
     const bool nearer = !r.structure_gauge || r.gauges[*r.structure_gauge].x < h.x;
     if (h.count > 0 && std::isfinite(h.x) && seaward && nearer) r.structure_gauge = r.gauges.size() - 1;
   }
+  separate_waves(r, g, c);
 }
 
 void analyze_overtopping(RunAnalysis& r, const CsvTable& d) {
@@ -348,10 +372,21 @@ std::string run_markdown(const RunAnalysis& r) {
       s += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", g.name, num(g.x, 3), g.count, num(g.mean, 4),
                        num(g.std, 4), num(g.max, 4), num(g.period, 3));
     }
-    if (r.structure_gauge) {
+    if (r.incident) {
+      const IncidentReflected& w = *r.incident;
+      s += fmt::format("\nIncident and reflected waves, from the first harmonic at {} (the gauges on the flat bed; "
+                       "least squares of Mansard & Funke 1980, for two gauges that of Goda & Suzuki 1976): "
+                       "H_I = {} m, H_R = {} m, K_r = {:.3f}.\n",
+                       fmt::join(r.separation_gauges, ", "), num(w.incident, 4), num(w.reflected, 4), w.coefficient);
+      s += fmt::format("\nHeight reaching the structure: the incident H_I = {} m, {:.2f} × the target. The "
+                       "zero-crossing heights above hold the reflected wave too, and near a node of the standing "
+                       "wave a gauge counts two waves a period.\n\n",
+                       num(w.incident, 4), w.incident / r.height);
+    } else if (r.structure_gauge) {
       const GaugeHeights& g = r.gauges[*r.structure_gauge];
       s += fmt::format("\nHeight reaching the structure: H = {} m at {} (the gauge nearest the structure), {:.2f} "
-                       "× the target; it holds the reflected wave too (no incident/reflected separation).\n\n",
+                       "× the target; it holds the reflected wave too (incident and reflected waves not "
+                       "separated: fewer than two gauges on the flat bed at a usable spacing).\n\n",
                        num(g.mean, 4), g.name, g.mean / r.height);
     } else {
       s += "\n";
@@ -443,10 +478,19 @@ std::string run_json(const RunAnalysis& r) {
     j.field("H_std", g.std).field("H_max", g.max).field("T_mean", g.period).end_object();
   }
   j.end_array();
-  if (r.structure_gauge) {
+  if (r.incident) {
+    j.begin_object("incident_reflected").begin_array("gauges");
+    for (const std::string& name : r.separation_gauges) j.item(name);
+    j.end_array().field("H_I", r.incident->incident).field("H_R", r.incident->reflected);
+    j.field("K_r", r.incident->coefficient).end_object();
+    j.begin_object("structure_height").field("method", "incident").field("H", r.incident->incident).end_object();
+  } else if (r.structure_gauge) {
+    j.null_field("incident_reflected");
     const GaugeHeights& g = r.gauges[*r.structure_gauge];
-    j.begin_object("structure_height").field("gauge", g.name).field("x", g.x).field("H", g.mean).end_object();
+    j.begin_object("structure_height").field("method", "gauge").field("gauge", g.name).field("x", g.x);
+    j.field("H", g.mean).end_object();
   } else {
+    j.null_field("incident_reflected");
     j.null_field("structure_height");
   }
   if (r.has_overtopping) {
@@ -635,7 +679,10 @@ std::optional<FormulaComparison> breakwater_formulas(const RunAnalysis& r) {
   return f;
 }
 
-double RunAnalysis::structure_height() const { return structure_gauge ? gauges[*structure_gauge].mean : kNaN; }
+double RunAnalysis::structure_height() const {
+  if (incident) return incident->incident;
+  return structure_gauge ? gauges[*structure_gauge].mean : kNaN;
+}
 
 RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
   const fs::path d(dir);

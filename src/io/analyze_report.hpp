@@ -39,6 +39,7 @@
 #include "io/case_file.hpp"
 #include "physics/breakwater_formulas.hpp"
 #include "physics/force_analysis.hpp"
+#include "physics/wave_analysis.hpp"
 
 namespace wavesph {
 
@@ -118,6 +119,13 @@ struct RunAnalysis {
   std::vector<GaugeHeights> gauges;
   // The gauge nearest the structure: the largest x with waves (in front of caisson_face_x when known).
   std::optional<std::size_t> structure_gauge;
+  // The incident and reflected waves, separated at the gauges on the flat bed (physics/wave_analysis.hpp):
+  // those where the depth is within kFlatBed of d (over the bed under them, from the case's walls), from
+  // the first harmonic over [t_from, the end of the gauge series]. None with fewer than two such gauges,
+  // spacings the separation refuses, or less than two periods of series after t_from.
+  static constexpr double kFlatBed = 0.05;  // [-] of d
+  std::vector<std::string> separation_gauges;
+  std::optional<IncidentReflected> incident;
   bool has_overtopping = false;
   double overtopping_total = 0;    // at the end of the series [m²/m]
   double overtopping_counted = 0;  // over the counted waves [m²/m]
@@ -127,7 +135,8 @@ struct RunAnalysis {
   std::optional<FormulaComparison> formulas;
   std::vector<VariantStats> variants;
 
-  // The measured height reaching the structure (NaN without gauges) [m].
+  // The measured height reaching the structure [m]: the incident height when the waves are separated,
+  // else the zero-crossing height at the structure's gauge (NaN without gauges).
   double structure_height() const;
 };
 

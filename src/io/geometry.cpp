@@ -136,6 +136,20 @@ double signed_wall_distance(const std::vector<WallSpec>& walls, const Point& p) 
   return sign * best;
 }
 
+double bed_z_at(const std::vector<WallSpec>& walls, double x, double z_top) {
+  double bed = std::numeric_limits<double>::quiet_NaN();
+  for (const WallSpec& w : walls) {
+    for (std::size_t k = 0; k + 1 < w.points.size(); ++k) {
+      const Point& a = w.points[k];
+      const Point& b = w.points[k + 1];
+      if (a[0] == b[0] || x < std::min(a[0], b[0]) || x > std::max(a[0], b[0])) continue;
+      const double z = a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0]);
+      if (z <= z_top && !(z <= bed)) bed = z;
+    }
+  }
+  return bed;
+}
+
 Scene build_scene(const Case& c) {
   Scene sc;
   sc.sph = c.sph;

@@ -35,4 +35,8 @@ Scene build_scene(const Case& c);
 // of the nearest wall segment.
 double signed_wall_distance(const std::vector<WallSpec>& walls, const Point& p);
 
+// The bed under x: the highest point at x of the wall segments that are not vertical and lie at or below
+// z_top [m] (the still-water level); NaN if none does.
+double bed_z_at(const std::vector<WallSpec>& walls, double x, double z_top);
+
 }  // namespace wavesph

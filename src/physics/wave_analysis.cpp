@@ -57,4 +57,28 @@ Harmonic fit_harmonic(std::span<const double> t, std::span<const double> eta, do
   return h;
 }
 
+std::optional<IncidentReflected> separate_incident_reflected(std::span<const double> x,
+                                                             std::span<const std::complex<double>> z, double k) {
+  if (x.size() != z.size()) throw std::invalid_argument("separate_incident_reflected: x and z differ in length");
+  using C = std::complex<double>;
+  const double n = static_cast<double>(x.size());
+  C p = 0, q = 0, s = 0;
+  for (std::size_t g = 0; g < x.size(); ++g) {
+    const C e = std::polar(1.0, k * x[g]);
+    p += z[g] * e;
+    q += z[g] / e;
+    s += e * e;
+  }
+  const double det = n * n - std::norm(s);
+  const double min_ratio = std::pow(std::sin(0.1 * std::acos(-1.0)), 2);
+  if (x.size() < 2 || !(det > min_ratio * n * n)) return std::nullopt;
+  const C a_i = (n * p - s * q) / det;
+  const C a_r = (n * q - std::conj(s) * p) / det;
+  IncidentReflected r;
+  r.incident = 2.0 * std::abs(a_i);
+  r.reflected = 2.0 * std::abs(a_r);
+  r.coefficient = std::abs(a_r) / std::abs(a_i);
+  return r;
+}
+
 }  // namespace wavesph

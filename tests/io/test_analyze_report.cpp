@@ -1,12 +1,14 @@
 // `analyze` on synthetic run directories whose answers are known: a resolved flume case, a caisson force
 // with an impact (F1) and a fall-back (F2) in every wave of known, varying heights, a pressure profile that
-// integrates to it, gauges of known wave heights and a cumulative overtopping with a known volume per wave;
+// integrates to it, gauges in a partially standing wave of known incident and reflected heights, and a
+// cumulative overtopping with a known volume per wave;
 // with a resumed run's repeated rows and a half-written last line. Then the report files and the sweep.
 #include "io/analyze_report.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -20,6 +22,7 @@
 #include "io/case_file.hpp"
 #include "io/csv_series.hpp"
 #include "io/csv_table.hpp"
+#include "physics/linear_waves.hpp"
 
 namespace fs = std::filesystem;
 
@@ -44,6 +47,16 @@ double force(double t, double scale) {
     f += scale * (f1_amplitude(k) * gaussian(t, k * kT + 0.30, 0.05) + f2_amplitude(k) * gaussian(t, k * kT + 0.75, 0.12));
   }
   return f;
+}
+
+// The gauges see η = a_I cos(ωt − kx) + a_R cos(ωt + kx + θ): at x, a wave of height 2|a_I e^{−ikx} + a_R e^{i(kx+θ)}|.
+constexpr double kIncident = 0.05, kReflected = 0.02, kTheta = 0.4;  // [m], [m], [rad]
+double gauge_eta(double t, double x, double k) {
+  const double w = 2 * std::numbers::pi / kT;
+  return kIncident * std::cos(w * t - k * x) + kReflected * std::cos(w * t + k * x + kTheta);
+}
+double gauge_height(double x, double k) {
+  return 2 * std::abs(kIncident * std::polar(1.0, -k * x) + kReflected * std::polar(1.0, k * x + kTheta));
 }
 
 double element_z(int j) { return kZ0 + (j + 0.5) * kDy; }
@@ -71,13 +84,15 @@ std::string synthetic_run(const std::string& name, double depth = 0.326, double 
                            {"resolution.dx=0.05", fmt::format("geometry.fluid[0].level={}", depth),
                             fmt::format("wavemaker.height={}", height), fmt::format("case.name={}", name)});
   std::ofstream(dir + "/case.toml") << resolved_toml(c);
-  const double w = 2 * std::numbers::pi / kT, rho_g = 1000 * 9.81;
+  const double rho_g = 1000 * 9.81, k = linear_wave(height, kT, depth, 9.81).k;
   {
     CsvSeries f(dir + "/series/caisson_force.csv", {"t", "force_cv", "force_wall"});
     std::vector<std::string> cols{"t"};
     for (int j = 0; j < kElements; ++j) cols.push_back(fmt::format("p@{:.5f}", element_z(j)));
     CsvSeries p(dir + "/series/caisson_pressure.csv", cols);
-    CsvSeries g(dir + "/series/gauges.csv", {"t", "G1", "G2", "G3", "WALL"});
+    std::vector<std::string> gauge_cols{"t"};
+    for (const GaugeSpec& gauge : c.gauges) gauge_cols.push_back(gauge.name);
+    CsvSeries g(dir + "/series/gauges.csv", gauge_cols);
     CsvSeries d(dir + "/series/diagnostics.csv", {"t", "step", "overtopping"});
     const auto row = [&](double t) {
       const double fc = force(t, scale);
@@ -87,8 +102,9 @@ std::string synthetic_run(const std::string& name, double depth = 0.326, double 
         pr.push_back(rho_g * std::max(0.0, depth - element_z(j)) + (fc - kBase) * shape(j) / shape_sum());
       }
       p.row(pr);
-      g.row({t, 0.05 * std::cos(w * t), 0.06 * std::cos(w * t - 1), 0.04 * std::cos(w * t - 2),
-             0.07 * std::cos(w * t - 3)});
+      std::vector<double> eta{t};
+      for (const GaugeSpec& gauge : c.gauges) eta.push_back(gauge_eta(t, gauge.x, k));
+      g.row(eta);
       double v = 0;  // each wave's volume goes over the crest around 0.8 s into its period
       for (int k = 0; k * kT < kEnd + kT; ++k) v += overtopping_of(k) * 0.5 * (1 + std::tanh((t - k * kT - 0.8) / 0.03));
       d.row({t, t / 1e-4, v});
@@ -164,17 +180,25 @@ TEST(AnalyzeReport, ForceMaximaHeightsOvertoppingAndPressureOfASyntheticRun) {
   EXPECT_NEAR(r.wall.f1.mean, 0.9 * s1.mean, 1e-9 * s1.mean);
   EXPECT_NEAR(r.cv.raw_max.max, kBase + 1000, 1.0);
 
-  // Gauges: heights 2a; the structure's is the last gauge's (largest x).
+  // Gauges: the local heights of the standing wave; the structure's gauge is the last (largest x). All four
+  // stand on the flume's flat bed, so the separation uses them all and gives back the incident and the
+  // reflected wave (to the harmonic fit's leak over a window of 15.4 periods, 1e−5 m), and the height
+  // reaching the structure is the incident one.
   ASSERT_EQ(r.gauges.size(), 4u);
-  const double a[] = {0.05, 0.06, 0.04, 0.07};
+  const double k = 2 * std::numbers::pi / r.length;
   for (std::size_t g = 0; g < 4; ++g) {
-    EXPECT_NEAR(r.gauges[g].mean, 2 * a[g], 2e-4) << r.gauges[g].name;
+    EXPECT_NEAR(r.gauges[g].mean, gauge_height(r.gauges[g].x, k), 2e-4) << r.gauges[g].name;
     EXPECT_NEAR(r.gauges[g].period, kT, 0.01);
     EXPECT_GE(r.gauges[g].count, 14u);
   }
   ASSERT_TRUE(r.structure_gauge);
   EXPECT_EQ(r.gauges[*r.structure_gauge].name, "WALL");
-  EXPECT_NEAR(r.structure_height(), 0.14, 2e-4);
+  EXPECT_EQ(r.separation_gauges, (std::vector<std::string>{"G1", "G2", "G3", "WALL"}));
+  ASSERT_TRUE(r.incident);
+  EXPECT_NEAR(r.incident->incident, 2 * kIncident, 1e-4);
+  EXPECT_NEAR(r.incident->reflected, 2 * kReflected, 1e-4);
+  EXPECT_NEAR(r.incident->coefficient, kReflected / kIncident, 2e-3);
+  EXPECT_DOUBLE_EQ(r.structure_height(), r.incident->incident);
 
   ASSERT_TRUE(r.has_overtopping);
   double expected = 0;
@@ -223,7 +247,11 @@ TEST(AnalyzeReport, WritesTheReportFiles) {
   const std::string md = slurp(dir + "/report/summary.md");
   EXPECT_NE(md.find(fmt::format("| F1, control volume | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} |", r.cv.f1.count,
                                 r.cv.f1.mean, r.cv.f1.std, r.cv.f1.max, r.cv.f1.min)), std::string::npos) << md;
-  EXPECT_NE(md.find("Height reaching the structure: H = 0.1400 m at WALL"), std::string::npos) << md;
+  EXPECT_NE(md.find("from the first harmonic at G1, G2, G3, WALL"), std::string::npos) << md;
+  EXPECT_NE(md.find(fmt::format("H_I = {:.4f} m, H_R = {:.4f} m, K_r = {:.3f}", r.incident->incident,
+                                r.incident->reflected, r.incident->coefficient)), std::string::npos) << md;
+  EXPECT_NE(md.find(fmt::format("Height reaching the structure: the incident H_I = {:.4f} m", r.incident->incident)),
+            std::string::npos) << md;
   EXPECT_NE(md.find("Formulas and loading regime\n\nNot available"), std::string::npos);
   const std::string json = slurp(dir + "/report/summary.json");
   EXPECT_NE(json.find(fmt::format("\"count\": {}", r.cv.f1.count)), std::string::npos) << json;
@@ -305,6 +333,12 @@ TEST(AnalyzeReport, FormulasAndRegimeBesideTheMaximaWithABreakwater) {
   const std::string md = slurp(dir + "/report/summary.md");
   EXPECT_NE(md.find("PROVERBS regime: **slightly-breaking**"), std::string::npos) << md;
   EXPECT_NE(md.find("Goda–Takahashi (1994)"), std::string::npos);
+  // SL3 (x = 3.94 m) stands on the mound's slope, 0.11 m above the bed: only SL1 and SL2 (2 cm past the toe,
+  // 7 mm above the bed) enter the separation. Their 0.28 m spacing is 0.14 L.
+  EXPECT_EQ(r.separation_gauges, (std::vector<std::string>{"SL1", "SL2"}));
+  ASSERT_TRUE(r.incident);
+  EXPECT_NEAR(r.incident->incident, 2 * kIncident, 1e-4);
+  EXPECT_NEAR(r.incident->coefficient, kReflected / kIncident, 2e-3);
 
   // Other control volumes: the same force, and twice it, give the same and twice the statistics.
   {

@@ -102,10 +102,15 @@ TEST(Breakwater, DemoCase8RunsThroughAnalyze) {
   EXPECT_TRUE(std::isfinite(r.cv.f1.std));
   ASSERT_TRUE(r.formulas);
   EXPECT_GT(r.formulas->goda_F, f_still);
-  // The height in front of the caisson: the incident wave and its reflection, between ½H and 2H.
+  // The height reaching the caisson, the incident wave separated at SL1 and SL2: between ½H and 2H.
   const double h_structure = r.structure_height();
   EXPECT_GT(h_structure, 0.06);
   EXPECT_LT(h_structure, 0.24);
+  // The caisson reflects much of the wave and no more than all of it (the 5 % allows for the fit).
+  ASSERT_TRUE(r.incident);
+  EXPECT_EQ(r.separation_gauges, (std::vector<std::string>{"SL1", "SL2"}));
+  EXPECT_GT(r.incident->coefficient, 0.2);
+  EXPECT_LT(r.incident->coefficient, 1.05);
   EXPECT_TRUE(r.has_overtopping);
   EXPECT_GE(r.overtopping_total, 0.0);
   EXPECT_TRUE(std::isfinite(r.overtopping_total));
