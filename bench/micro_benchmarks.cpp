@@ -63,7 +63,9 @@ void BM_CellSort(benchmark::State& state) {
 }
 BENCHMARK(BM_CellSort)->Args({300, 1})->Args({300, 2})->Unit(benchmark::kMillisecond);
 
-template <class Visc>
+// One force evaluation (pressure, EOS, pair loop); with kKgc also the kernel gradient correction's pass, as
+// the breakwater cases run it (cases/breakwater/base.toml).
+template <class Visc, bool kKgc = false>
 void BM_ForceEvaluation(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   omp_set_num_threads(static_cast<int>(state.range(1)));
@@ -79,7 +81,7 @@ void BM_ForceEvaluation(benchmark::State& state) {
     visc.eta2 = prm.eta2();
   }
   if constexpr (Visc::kNeedsSps) visc.delta = kDx / 1.41421356237;
-  WcsphForces<QuadraticKernel, Visc, false> f(prm, visc);
+  WcsphForces<QuadraticKernel, Visc, false, kKgc> f(prm, visc);
   CellIndex ci;
   ci.sort(s, wcsph_grid(0, 0, (n + 2) * kDx, (n + 2) * kDx, kH));
   for (auto _ : state) benchmark::DoNotOptimize(f.evaluate(s, ci));
@@ -87,6 +89,7 @@ void BM_ForceEvaluation(benchmark::State& state) {
 }
 BENCHMARK(BM_ForceEvaluation<LaminarSpsViscosity>)->Args({300, 1})->Args({300, 2})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ForceEvaluation<LaminarViscosity>)->Args({300, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForceEvaluation<LaminarSpsViscosity, true>)->Args({300, 1})->Args({300, 2})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace wavesph
