@@ -305,10 +305,12 @@ std::string formulas_markdown(const std::optional<FormulaComparison>& f, const R
                    "H = {} m (h_b* = {}, H_s* = {}, B* = {}).\n\n",
                    f->regime_target, num(r.height, 4), f->regime_measured, num(r.structure_height(), 4),
                    sig(f->h_b_star), sig(f->H_s_star), sig(f->B_star));
-  s += "| | F [N/m] |\n|---|---|\n";
-  s += fmt::format("| Goda (1974/2000), H_D = {} m | {} |\n", num(f->design_height, 4), num(f->goda_F, 1));
-  s += fmt::format("| Goda–Takahashi (1994), α_I = {} | {} |\n", sig(f->takahashi_alpha_I), num(f->takahashi_F, 1));
-  s += fmt::format("| simulated F1: mean, max | {}, {} |\n\n", num(r.cv.f1.mean, 1), num(r.cv.f1.max, 1));
+  s += fmt::format("| F [N/m] | target H_D = {} m | measured H_D = {} m |\n|---|---|---|\n", num(f->design_height, 4),
+                   num(f->measured_height, 4));
+  s += fmt::format("| Goda (1974/2000) | {} | {} |\n", num(f->goda_F, 1), num(f->goda_F_measured, 1));
+  s += fmt::format("| Goda–Takahashi (1994) | {} (α_I = {}) | {} (α_I = {}) |\n", num(f->takahashi_F, 1),
+                   sig(f->takahashi_alpha_I), num(f->takahashi_F_measured, 1), sig(f->takahashi_alpha_I_measured));
+  s += fmt::format("\nSimulated F1: mean {} N/m, max {} N/m.\n\n", num(r.cv.f1.mean, 1), num(r.cv.f1.max, 1));
   return s;
 }
 
@@ -320,7 +322,9 @@ void formulas_json(JsonWriter& j, const std::optional<FormulaComparison>& f) {
   j.begin_object("formulas").field("regime_target", f->regime_target).field("regime_measured", f->regime_measured);
   j.field("h_b_star", f->h_b_star).field("H_s_star", f->H_s_star).field("B_star", f->B_star);
   j.field("design_height", f->design_height).field("goda_F", f->goda_F).field("takahashi_F", f->takahashi_F);
-  j.field("takahashi_alpha_I", f->takahashi_alpha_I).end_object();
+  j.field("takahashi_alpha_I", f->takahashi_alpha_I).field("measured_height", f->measured_height);
+  j.field("goda_F_measured", f->goda_F_measured).field("takahashi_F_measured", f->takahashi_F_measured);
+  j.field("takahashi_alpha_I_measured", f->takahashi_alpha_I_measured).end_object();
 }
 
 std::string rule_text(const RunAnalysis& r) {
@@ -664,18 +668,22 @@ std::optional<FormulaComparison> breakwater_formulas(const RunAnalysis& r) {
   f.h_b_star = a.proverbs.hb_star;
   f.H_s_star = a.proverbs.Hs_star;
   f.B_star = a.proverbs.B_star;
-  const double measured = r.structure_height();
-  if (std::isfinite(measured) && measured > 0) {
-    ProverbsInput in{r.section->h, r.section->mound_height, measured, a.wave.wave.length, r.section->B_M,
-                     r.section->cot_slope, r.berm_width};
-    f.regime_measured = std::string(regime_name(proverbs_regime(in).regime));
-  } else {
-    f.regime_measured = "unknown (no gauge height)";
-  }
   f.design_height = a.wave.H_D;
   f.goda_F = a.goda.F;
   f.takahashi_F = a.takahashi.pressure.F;
   f.takahashi_alpha_I = a.takahashi.coefficient.alpha_I;
+  const double measured = r.structure_height();
+  if (std::isfinite(measured) && measured > 0) {
+    const BreakwaterAssessment m =
+        assess_breakwater(*r.section, measured, r.period, 1.0, r.berm_width, r.rho0, r.gravity);
+    f.regime_measured = std::string(regime_name(m.proverbs.regime));
+    f.measured_height = measured;
+    f.goda_F_measured = m.goda.F;
+    f.takahashi_F_measured = m.takahashi.pressure.F;
+    f.takahashi_alpha_I_measured = m.takahashi.coefficient.alpha_I;
+  } else {
+    f.regime_measured = "unknown (no gauge height)";
+  }
   return f;
 }
 

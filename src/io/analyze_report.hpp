@@ -30,6 +30,7 @@
 #pragma once
 
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -79,7 +80,8 @@ struct PressureProfile {
 
 // ---- The formulas and regime block (physics/breakwater_formulas.hpp) -------------------------------------
 // The PROVERBS regime and the Goda / Goda–Takahashi forces beside the simulated maxima, for the design
-// height H_D = H of regular waves; none without a [breakwater].
+// height H_D = H of regular waves (the target) and H_D = the measured height reaching the structure; none
+// without a [breakwater].
 struct FormulaComparison {
   std::string regime_target, regime_measured;  // PROVERBS map with the target and with the measured height
   double h_b_star = 0, H_s_star = 0, B_star = 0;  // the map's inputs (with the target height) [-]
@@ -87,6 +89,10 @@ struct FormulaComparison {
   double goda_F = 0;           // Goda (1974/2000) horizontal force per metre [N/m]
   double takahashi_F = 0;      // Goda–Takahashi (1994) [N/m]
   double takahashi_alpha_I = 0;
+  // The same with the measured height reaching the structure as H_D (NaN without one).
+  double measured_height = std::numeric_limits<double>::quiet_NaN();  // [m]
+  double goda_F_measured = std::numeric_limits<double>::quiet_NaN(), takahashi_F_measured = goda_F_measured;
+  double takahashi_alpha_I_measured = goda_F_measured;
 };
 struct RunAnalysis;
 std::optional<FormulaComparison> breakwater_formulas(const RunAnalysis& run);

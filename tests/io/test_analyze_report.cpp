@@ -339,6 +339,14 @@ TEST(AnalyzeReport, FormulasAndRegimeBesideTheMaximaWithABreakwater) {
   ASSERT_TRUE(r.incident);
   EXPECT_NEAR(r.incident->incident, 2 * kIncident, 1e-4);
   EXPECT_NEAR(r.incident->coefficient, kReflected / kIncident, 2e-3);
+  // Beside them the formulas for the measured height (here 0.10 m, the incident wave).
+  const BreakwaterAssessment m = assess_breakwater(*r.section, r.structure_height(), 1.3, 1.0, BermWidth::kEquivalent, 1000, 9.81);
+  EXPECT_DOUBLE_EQ(r.formulas->measured_height, r.structure_height());
+  EXPECT_DOUBLE_EQ(r.formulas->goda_F_measured, m.goda.F);
+  EXPECT_DOUBLE_EQ(r.formulas->takahashi_F_measured, m.takahashi.pressure.F);
+  EXPECT_EQ(r.formulas->regime_measured, regime_name(m.proverbs.regime));
+  EXPECT_LT(r.formulas->goda_F_measured, r.formulas->goda_F);  // a lower wave pushes less
+  EXPECT_NE(md.find(fmt::format("| Goda (1974/2000) | {:.1f} | {:.1f} |", a.goda.F, m.goda.F)), std::string::npos) << md;
 
   // Other control volumes: the same force, and twice it, give the same and twice the statistics.
   {
