@@ -50,6 +50,10 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/test_cli.sh $<TARGET_F
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli)
 add_test(NAME cli_analyze COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/test_analyze.sh $<TARGET_FILE:wavesph>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_analyze)
+# scripts/study.sh: the study in one command that an interruption does not lose (two tiny cases, ~30 s).
+add_test(NAME cli_study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/test_study.sh $<TARGET_FILE:wavesph>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_study)
+set_tests_properties(cli_study PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 
 # The wave flume: each run is one test (one thread each, so that ctest -j2 runs two side by side); the
 # absorption comparison needs both absorption runs (CTest fixtures).
