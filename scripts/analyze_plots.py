@@ -219,10 +219,14 @@ def plot_sweep(out):
                 ax.errorbar(x, mean, yerr=np.nan_to_num(std), color=colour, marker=marker, capsize=3,
                             label=f"{what} mean ± std, {tag}")
                 ax.plot(x, peak, color=colour, marker="x", ls=":", label=f"{what} max, {tag}")
-            for col, style in (("goda_F", "k--"), ("takahashi_F", "k-.")):
-                y = np.array([r[col] for r in g])
+            for col, style, height in (("goda_F", "k--", "H"), ("takahashi_F", "k-.", "H"),
+                                       ("goda_F_measured", "--", "H measured"),
+                                       ("takahashi_F_measured", "-.", "H measured")):
+                y = np.array([r.get(col, np.nan) for r in g])
                 if np.isfinite(y).any():
-                    ax.plot(x, y, style, label=f"{col.split('_')[0].capitalize()}, {tag}")
+                    colour = "k" if height == "H" else "tab:grey"
+                    ax.plot(x, y, style.lstrip("k"), color=colour,
+                            label=f"{col.split('_')[0].capitalize()} ({height}), {tag}")
         ax.set_xlabel(label)
         ax.set_ylabel("horizontal force [N/m]")
         ax.legend(fontsize=7)

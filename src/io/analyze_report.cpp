@@ -172,20 +172,48 @@ void analyze_variants(RunAnalysis& r, const CsvTable& v) {
 // RunAnalysis::incident: the first harmonic at each gauge on the flat bed, then the least-squares separation.
 void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
   const std::vector<double>& t = g["t"];
-  if (t.empty() || t.back() - r.options.t_from < 2 * r.period) return;
+  if (t.empty() || t.back() - r.options.t_from < 2 * r.period) {
+    r.separation_note = fmt::format("less than two periods of the gauges' series after t = {:g} s", r.options.t_from);
+    return;
+  }
   const double omega = 2 * std::numbers::pi / r.period, k = 2 * std::numbers::pi / r.length;
   std::vector<double> xs;
   std::vector<std::complex<double>> zs;
+  double harmonic_var = 0, total_var = 0;  // Σ A²/2 and Σ var(η) over the gauges used [m²]
   for (const GaugeHeights& h : r.gauges) {
     if (!std::isfinite(h.x)) continue;
     const double depth = r.z_swl - bed_z_at(c.walls, h.x, r.z_swl);
     if (!(std::abs(depth - r.depth) <= RunAnalysis::kFlatBed * r.depth)) continue;
-    const Harmonic a = fit_harmonic(t, g[h.name], omega, r.options.t_from, t.back());
+    const std::vector<double>& eta = g[h.name];
+    const Harmonic a = fit_harmonic(t, eta, omega, r.options.t_from, t.back());
+    double sum = 0, sum2 = 0, n = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < r.options.t_from || !std::isfinite(eta[i])) continue;
+      sum += eta[i];
+      sum2 += eta[i] * eta[i];
+      n += 1;
+    }
+    harmonic_var += 0.5 * a.amplitude * a.amplitude;
+    total_var += n > 0 ? sum2 / n - (sum / n) * (sum / n) : 0.0;
     xs.push_back(h.x);
     zs.push_back(std::polar(a.amplitude, -a.phase));
     r.separation_gauges.push_back(h.name);
   }
   r.incident = separate_incident_reflected(xs, zs, k);
+  if (!r.incident) {
+    r.separation_note = xs.size() < 2 ? "fewer than two gauges on the flat bed"
+                                      : "the flat-bed gauges' spacing is too close to a multiple of L/2";
+  } else if (!(harmonic_var >= RunAnalysis::kMinHarmonicShare * total_var)) {
+    r.separation_note = fmt::format("the first harmonic carries only {:.0f} % of the variance of η at {}, not a "
+                                    "regular wave but a transient or noise",
+                                    100 * harmonic_var / total_var, fmt::join(r.separation_gauges, ", "));
+    r.incident.reset();
+  } else if (r.incident->coefficient > RunAnalysis::kMaxReflection) {
+    r.separation_note = fmt::format("K_r = {:.2f} > {}, more reflected than incident, not a steady train of "
+                                    "incident and reflected waves",
+                                    r.incident->coefficient, RunAnalysis::kMaxReflection);
+    r.incident.reset();
+  }
   if (!r.incident) r.separation_gauges.clear();
 }
 
@@ -390,8 +418,8 @@ std::string run_markdown(const RunAnalysis& r) {
       const GaugeHeights& g = r.gauges[*r.structure_gauge];
       s += fmt::format("\nHeight reaching the structure: H = {} m at {} (the gauge nearest the structure), {:.2f} "
                        "× the target; it holds the reflected wave too (incident and reflected waves not "
-                       "separated: fewer than two gauges on the flat bed at a usable spacing).\n\n",
-                       num(g.mean, 4), g.name, g.mean / r.height);
+                       "separated: {}).\n\n",
+                       num(g.mean, 4), g.name, g.mean / r.height, r.separation_note);
     } else {
       s += "\n";
     }
@@ -489,7 +517,7 @@ std::string run_json(const RunAnalysis& r) {
     j.field("K_r", r.incident->coefficient).end_object();
     j.begin_object("structure_height").field("method", "incident").field("H", r.incident->incident).end_object();
   } else if (r.structure_gauge) {
-    j.null_field("incident_reflected");
+    j.begin_object("incident_reflected").field("refused", r.separation_note).end_object();
     const GaugeHeights& g = r.gauges[*r.structure_gauge];
     j.begin_object("structure_height").field("method", "gauge").field("gauge", g.name).field("x", g.x);
     j.field("H", g.mean).end_object();
@@ -576,6 +604,8 @@ double overtopping_per_wave(const RunAnalysis& r) {
 
 double goda_F(const RunAnalysis& r) { return r.formulas ? r.formulas->goda_F : kNaN; }
 double takahashi_F(const RunAnalysis& r) { return r.formulas ? r.formulas->takahashi_F : kNaN; }
+double goda_F_measured(const RunAnalysis& r) { return r.formulas ? r.formulas->goda_F_measured : kNaN; }
+double takahashi_F_measured(const RunAnalysis& r) { return r.formulas ? r.formulas->takahashi_F_measured : kNaN; }
 
 // A CSV cell holding text: quoted when it must be (RFC 4180).
 std::string csv_text(const std::string& s) {
@@ -603,13 +633,15 @@ std::map<long long, std::vector<const RunAnalysis*>> groups(const std::vector<co
 std::string sweep_table(const std::vector<const RunAnalysis*>& runs, const char* first_label,
                         double (*first)(const RunAnalysis&), bool formulas) {
   std::string s = fmt::format("| {} | run | waves | F1 mean | F1 std | F1 max | F2 mean | F2 max | F2 waves |{}\n",
-                              first_label, formulas ? " Goda F | Goda–Takahashi F |" : "");
+                              first_label, formulas ? " Goda F: H, H measured | Goda–Takahashi F: H, H measured |" : "");
   s += fmt::format("|---|---|---|---|---|---|---|---|---|{}\n", formulas ? "---|---|" : "");
   for (const RunAnalysis* r : runs) {
     s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |", num(first(*r), 3), r->name, counted_waves(*r),
                      num(r->cv.f1.mean, 1), num(r->cv.f1.std, 1), num(r->cv.f1.max, 1), num(r->cv.f2.mean, 1),
                      num(r->cv.f2.max, 1), r->cv.f2.count);
-    s += formulas ? fmt::format(" {} | {} |\n", num(goda_F(*r), 1), num(takahashi_F(*r), 1)) : "\n";
+    s += formulas ? fmt::format(" {}, {} | {}, {} |\n", num(goda_F(*r), 1), num(goda_F_measured(*r), 1),
+                                num(takahashi_F(*r), 1), num(takahashi_F_measured(*r), 1))
+                  : "\n";
   }
   return s;
 }
@@ -789,7 +821,7 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
   write_text(out / "summary.md", md);
 
   std::string csv = "run,dir,depth,height,period,H_structure,waves,F1_mean,F1_std,F1_max,F1_min,F2_count,F2_mean,"
-                    "F2_std,F2_max,F2_min,overtopping_per_wave,goda_F,takahashi_F\n";
+                    "F2_std,F2_max,F2_min,overtopping_per_wave,goda_F,takahashi_F,goda_F_measured,takahashi_F_measured\n";
   JsonWriter j;
   j.begin_object().field("t_from", runs.front().options.t_from).begin_array("runs");
   for (const RunAnalysis* r : sorted) {
@@ -797,7 +829,7 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
     for (double v : {r->depth, r->height, r->period, r->structure_height(), static_cast<double>(counted_waves(*r)),
                      r->cv.f1.mean, r->cv.f1.std, r->cv.f1.max, r->cv.f1.min, static_cast<double>(r->cv.f2.count),
                      r->cv.f2.mean, r->cv.f2.std, r->cv.f2.max, r->cv.f2.min, overtopping_per_wave(*r), goda_F(*r),
-                     takahashi_F(*r)}) {
+                     takahashi_F(*r), goda_F_measured(*r), takahashi_F_measured(*r)}) {
       csv += fmt::format(",{}", v);
     }
     csv += "\n";

@@ -128,10 +128,17 @@ struct RunAnalysis {
   // The incident and reflected waves, separated at the gauges on the flat bed (physics/wave_analysis.hpp):
   // those where the depth is within kFlatBed of d (over the bed under them, from the case's walls), from
   // the first harmonic over [t_from, the end of the gauge series]. None with fewer than two such gauges,
-  // spacings the separation refuses, or less than two periods of series after t_from.
-  static constexpr double kFlatBed = 0.05;  // [-] of d
+  // spacings the separation refuses, or less than two periods of series after t_from; and none where the
+  // gauges do not see a steady train of incident and reflected regular waves: the first harmonic carries
+  // less than kMinHarmonicShare of η's variance at them (summed over the gauges: a gauge at a node has
+  // little of either), or K_r > kMaxReflection (a structure reflects at most what reaches it; the margin
+  // allows for the fit). Then separation_note says why.
+  static constexpr double kFlatBed = 0.05;           // [-] of d
+  static constexpr double kMinHarmonicShare = 0.5;   // [-]
+  static constexpr double kMaxReflection = 1.2;      // [-]
   std::vector<std::string> separation_gauges;
   std::optional<IncidentReflected> incident;
+  std::string separation_note;
   bool has_overtopping = false;
   double overtopping_total = 0;    // at the end of the series [m²/m]
   double overtopping_counted = 0;  // over the counted waves [m²/m]

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -221,6 +222,43 @@ TEST(AnalyzeReport, ForceMaximaHeightsOvertoppingAndPressureOfASyntheticRun) {
   }
   EXPECT_NEAR(integral, hydrostatic + r.cv.f1.max - kBase, 1e-6);
   EXPECT_FALSE(r.formulas);  // a flume without a breakwater: nothing to compare with
+}
+
+// Gauges that do not see a steady train of incident and reflected regular waves: the separation is
+// refused, the report says why, and the height reaching the structure falls back to the structure's gauge.
+TEST(AnalyzeReport, SeparationRefusedWithoutARegularIncidentAndReflectedWave) {
+  const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/flume.toml", {"resolution.dx=0.05"});
+  const double w = 2 * std::numbers::pi / kT, k = linear_wave(0.10, kT, 0.326, 9.81).k;
+  std::mt19937 rng(4);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  const auto with_gauges = [&](const std::string& name, auto eta) {
+    const std::string dir = synthetic_run(name);
+    CsvSeries g(dir + "/series/gauges.csv", {"t", "G1", "G2", "G3", "WALL"});
+    for (int i = 0; i * kDt <= kEnd + 1e-9; ++i) {
+      std::vector<double> row{i * kDt};
+      for (const GaugeSpec& gauge : c.gauges) row.push_back(eta(i * kDt, gauge.x));
+      g.row(row);
+    }
+    return analyze_run(dir, {});
+  };
+  // More reflected than incident (K_r = 1.5).
+  const RunAnalysis more = with_gauges("more_reflected", [&](double t, double x) {
+    return 0.02 * std::cos(w * t - k * x) + 0.03 * std::cos(w * t + k * x);
+  });
+  EXPECT_FALSE(more.incident);
+  EXPECT_NE(more.separation_note.find("K_r = 1.50 > 1.2"), std::string::npos) << more.separation_note;
+  EXPECT_TRUE(more.separation_gauges.empty());
+  ASSERT_TRUE(more.structure_gauge);
+  EXPECT_DOUBLE_EQ(more.structure_height(), more.gauges[*more.structure_gauge].mean);
+  // Noise of 2 cm over a wave of 1 cm: the first harmonic holds 11 % of the variance.
+  const RunAnalysis noisy = with_gauges("noisy", [&](double t, double x) {
+    return 0.01 * std::cos(w * t - k * x) + noise(rng);
+  });
+  EXPECT_FALSE(noisy.incident);
+  EXPECT_NE(noisy.separation_note.find("the first harmonic carries only 1"), std::string::npos) << noisy.separation_note;
+  write_run_report(noisy);
+  EXPECT_NE(slurp(noisy.dir + "/report/summary.md").find("not separated: the first harmonic carries only"),
+            std::string::npos);
 }
 
 TEST(AnalyzeReport, WritesTheReportFiles) {
