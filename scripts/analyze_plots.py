@@ -192,7 +192,7 @@ def read_sweep(out):
         rows = list(csv.DictReader(f))
     for r in rows:
         for k, v in r.items():
-            if k not in ("run", "dir"):
+            if k not in ("run", "dir", "H_structure_method"):
                 r[k] = float(v)
     return rows
 

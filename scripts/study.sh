@@ -5,73 +5,114 @@
 #
 # Nothing is lost to an interruption: call it again with the same arguments and it goes on where it
 # stopped.
-# - A case whose run finished is skipped: OUT/caseNN/study_done holds the end time it reached (the
-#   --end-time asked for, or time.end, which no shorter --end-time undoes).
-# - A case with checkpoints and no study_done (killed, stopped with Ctrl-C or OUT/caseNN/stop, or run to
-#   an earlier --end-time) is resumed from its newest checkpoint (`wavesph resume`: the same bits as a run
-#   without the interruption). It keeps the case.toml it started with: --set applies to started cases only.
+# - A case whose run reached the end asked for (--end-time, else its time.end) is skipped:
+#   OUT/caseNN/study_done holds the simulated time its run reached.
+# - A case with checkpoints that has not (killed, stopped, or run to an earlier --end-time) is resumed from
+#   its newest checkpoint (`wavesph resume`: the same bits as a run without the interruption). It keeps the
+#   case.toml it started with: --set applies only to the cases this call starts.
 # - The others are started.
+# SIGINT, SIGTERM or SIGHUP (Ctrl-C, a batch system's stop, a closed terminal) stop the running case once,
+# after a checkpoint, and the script with exit status 4. Only one study.sh works in OUT at a time
+# (OUT/.lock, held by the running case too).
 #
 # Usage: scripts/study.sh [OUT] [--cases 1,8,14] [--threads N] [--end-time T] [--from T] [--set key=value]…
 #                         [--no-plots]
 #   OUT         the study's directory (default runs/study in the repository)
-#   --cases     the case numbers (default 1 to 14)
+#   --cases     the case numbers, 1 to 14 (default all)
 #   --end-time  run each case to T [s] instead of its time.end (40 s)
 #   --from      the analysis's statistics from T [s] (default 10 s, as the study)
 #   --no-plots  the reports without their PNG plots
 # WAVESPH=path/to/wavesph uses that binary instead of building build/release/wavesph.
-# Exit status: that of the first case that did not finish (4: stopped after a checkpoint; call again to go
-# on), else that of `wavesph analyze`.
+# Exit status: 2 for bad arguments or a study already running in OUT; that of the first case that did not
+# finish (4: stopped after a checkpoint, call again to go on); else that of `wavesph analyze`.
 set -uo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
+usage() { sed -n '2,/^set -uo/p' "$0" | sed '$d; s/^# \{0,1\}//'; }
+bad() { echo "study.sh: $*" >&2; exit 2; }
 out=$repo/runs/study
 cases=$(seq 1 14)
 threads=() end=() from=() sets=() plots=()
-if [[ $# -gt 0 && $1 != --* ]]; then out=$1; shift; fi
+if [[ $# -gt 0 && $1 != -* ]]; then out=$1; shift; fi
 while [[ $# -gt 0 ]]; do
   case $1 in
-    --cases) cases=${2//,/ }; shift 2 ;;
-    --threads) threads=(--threads "$2"); shift 2 ;;
-    --end-time) end=(--end-time "$2"); shift 2 ;;
-    --from) from=(--from "$2"); shift 2 ;;
-    --set) sets+=(--set "$2"); shift 2 ;;
-    --no-plots) plots=(--no-plots); shift ;;
-    -h|--help) sed -n '2,/^set -uo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
-    *) echo "study.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+    -h|--help) usage; exit 0 ;;
+    --no-plots) plots=(--no-plots); shift; continue ;;
+    --cases|--threads|--end-time|--from|--set) ;;
+    *) bad "unknown argument '$1' (see --help)" ;;
   esac
+  [[ $# -ge 2 ]] || bad "$1 needs a value (see --help)"
+  case $1 in
+    --cases) cases=${2//,/ } ;;
+    --threads) threads=(--threads "$2") ;;
+    --end-time) end=(--end-time "$2") ;;
+    --from) from=(--from "$2") ;;
+    --set) sets+=(--set "$2") ;;
+  esac
+  shift 2
 done
+declare -A seen=()
+for n in $cases; do
+  [[ $n =~ ^[0-9]+$ ]] && ((10#$n >= 1 && 10#$n <= 14)) || bad "--cases: '$n' is not a case number from 1 to 14"
+  [[ -z ${seen[$((10#$n))]:-} ]] || bad "--cases: case $n given twice"
+  seen[$((10#$n))]=1
+done
+if [[ ${#end[@]} -gt 0 ]] && ! awk -v t="${end[1]}" 'BEGIN { exit !(t + 0 == t && t > 0) }'; then
+  bad "--end-time: '${end[1]}' is not a time > 0 [s]"
+fi
+
 out=$(realpath -m -- "$out")
 if [[ -n ${WAVESPH:-} ]]; then
-  exe=$(realpath -- "$WAVESPH")
+  exe=$(command -v -- "$WAVESPH") && exe=$(realpath -- "$exe") || bad "WAVESPH=$WAVESPH: no such program"
 else
   exe=$repo/build/release/wavesph
   "$repo/scripts/build.sh" release >/dev/null || exit 1
 fi
 cd "$repo"
-reached=${end[1]:-time.end}  # what study_done records
+mkdir -p "$out" || exit 1
+exec 9>"$out/.lock"
+flock -n 9 || bad "another study.sh is working in $out"
+
+# The case's end: --end-time, else time.end of the run directory's case.toml.
+end_of() { [[ ${#end[@]} -gt 0 ]] && echo "${end[1]}" || awk '/^\[/ { s = $0 } s == "[time]" && $1 == "end" { print $3 }' "$1/case.toml"; }
+# The simulated time the run reached: the last row of its diagnostics.
+reached_of() { tail -n 1 "$1/series/diagnostics.csv" | cut -d, -f1; }
+
+child=0
+trap '[[ $child -gt 0 ]] && kill -INT "$child" 2>/dev/null' INT TERM HUP
+run_case() {  # the command, in its own session (a terminal's Ctrl-C reaches it once, through the trap)
+  setsid "$@" &
+  child=$!
+  local status
+  wait "$child"; status=$?
+  while kill -0 "$child" 2>/dev/null; do wait "$child"; status=$?; done  # a trapped signal ends a wait early
+  child=0
+  return "$status"
+}
+
 dirs=()
 for n in $cases; do
   nn=$(printf "%02d" "$((10#$n))")
   dir=$out/case$nn
   dirs+=("$dir")
-  done_to=$(cat "$dir/study_done" 2>/dev/null)
-  if [[ -n $done_to && ($done_to == "$reached" || $done_to == time.end) ]]; then
-    echo "study: case $nn done already (to $done_to): $dir"
+  if [[ -f $dir/study_done ]] &&
+     awk -v a="$(cat "$dir/study_done")" -v b="$(end_of "$dir")" 'BEGIN { exit !(a + 1e-9 >= b) }'; then
+    echo "study: case $nn done already (to t = $(cat "$dir/study_done") s): $dir"
     continue
   fi
+  rm -f "$dir/study_done"
   if compgen -G "$dir/checkpoints/checkpoint_*.h5" >/dev/null; then
     echo "study: case $nn resumed: $dir"
-    "$exe" resume "$dir" "${threads[@]}" "${end[@]}"
+    run_case "$exe" resume "$dir" "${threads[@]}" "${end[@]}"
   else
     echo "study: case $nn started: $dir"
-    "$exe" run "cases/breakwater/case$nn.toml" -o "$dir" --overwrite "${threads[@]}" "${end[@]}" "${sets[@]}"
+    run_case "$exe" run "cases/breakwater/case$nn.toml" -o "$dir" --overwrite "${threads[@]}" "${end[@]}" "${sets[@]}"
   fi
   status=$?
   if [[ $status -ne 0 ]]; then
     echo "study: case $nn did not finish (exit status $status); call study.sh again to go on" >&2
     exit "$status"
   fi
-  rm -f "$dir/study_done" && echo "$reached" > "$dir/study_done"
+  reached_of "$dir" > "$dir/study_done"
 done
 sweep=()
 [[ ${#dirs[@]} -gt 1 ]] && sweep=(-o "$out/sweep_report")

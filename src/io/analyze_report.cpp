@@ -169,7 +169,8 @@ void analyze_variants(RunAnalysis& r, const CsvTable& v) {
   }
 }
 
-// RunAnalysis::incident: the first harmonic at each gauge on the flat bed, then the least-squares separation.
+// RunAnalysis::incident: the first harmonic at each gauge where the depth is d, then the least-squares
+// separation over the window and over each of its halves.
 void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
   const std::vector<double>& t = g["t"];
   if (t.empty() || t.back() - r.options.t_from < 2 * r.period) {
@@ -177,44 +178,58 @@ void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
     return;
   }
   const double omega = 2 * std::numbers::pi / r.period, k = 2 * std::numbers::pi / r.length;
-  std::vector<double> xs;
-  std::vector<std::complex<double>> zs;
-  double harmonic_var = 0, total_var = 0;  // Σ A²/2 and Σ var(η) over the gauges used [m²]
+  const double t0 = r.options.t_from, t1 = t.back(), mid = 0.5 * (t0 + t1);
+  const auto in_window = static_cast<std::size_t>(std::count_if(t.begin(), t.end(), [&](double v) { return v >= t0; }));
+  std::vector<std::string> names;
   for (const GaugeHeights& h : r.gauges) {
-    if (!std::isfinite(h.x)) continue;
+    if (!std::isfinite(h.x) || (r.breakwater && !(h.x < r.breakwater->face_x))) continue;
     const double depth = r.z_swl - bed_z_at(c.walls, h.x, r.z_swl);
-    if (!(std::abs(depth - r.depth) <= RunAnalysis::kFlatBed * r.depth)) continue;
-    const std::vector<double>& eta = g[h.name];
-    const Harmonic a = fit_harmonic(t, eta, omega, r.options.t_from, t.back());
-    double sum = 0, sum2 = 0, n = 0;
-    for (std::size_t i = 0; i < t.size(); ++i) {
-      if (t[i] < r.options.t_from || !std::isfinite(eta[i])) continue;
-      sum += eta[i];
-      sum2 += eta[i] * eta[i];
-      n += 1;
-    }
-    harmonic_var += 0.5 * a.amplitude * a.amplitude;
-    total_var += n > 0 ? sum2 / n - (sum / n) * (sum / n) : 0.0;
-    xs.push_back(h.x);
-    zs.push_back(std::polar(a.amplitude, -a.phase));
-    r.separation_gauges.push_back(h.name);
+    if (!(std::abs(depth - r.depth) <= RunAnalysis::kLevelBed * r.depth)) continue;
+    // A gauge with finite values in less than half the window (a dry gauge) is left out.
+    if (2 * fit_harmonic(t, g[h.name], omega, t0, t1).samples < in_window) continue;
+    names.push_back(h.name);
   }
-  r.incident = separate_incident_reflected(xs, zs, k);
-  if (!r.incident) {
-    r.separation_note = xs.size() < 2 ? "fewer than two gauges on the flat bed"
-                                      : "the flat-bed gauges' spacing is too close to a multiple of L/2";
-  } else if (!(harmonic_var >= RunAnalysis::kMinHarmonicShare * total_var)) {
+  double harmonic_var = 0, total_var = 0;  // Σ A²/2 and Σ var(η) over the gauges, whole window [m²]
+  const auto separate = [&](double from, double to) {
+    std::vector<double> xs;
+    std::vector<std::complex<double>> zs;
+    for (const std::string& name : names) {
+      const Harmonic a = fit_harmonic(t, g[name], omega, from, to);
+      if (from == t0 && to == t1) {
+        harmonic_var += 0.5 * a.amplitude * a.amplitude;
+        total_var += a.variance;
+      }
+      for (const GaugeHeights& h : r.gauges) {
+        if (h.name == name) xs.push_back(h.x);
+      }
+      zs.push_back(std::polar(a.amplitude, -a.phase));
+    }
+    return separate_incident_reflected(xs, zs, k);
+  };
+  const std::optional<IncidentReflected> whole = separate(t0, t1);
+  const std::optional<IncidentReflected> first = separate(t0, mid), second = separate(mid, t1);
+  const std::string where = fmt::format("{}", fmt::join(names, ", "));
+  if (!whole) {
+    r.separation_note = names.size() < 2 ? "fewer than two gauges where the depth is d"
+                                         : fmt::format("the spacing of {} is too close to a multiple of L/2", where);
+  } else if (!(whole->incident > 0) || !(harmonic_var >= RunAnalysis::kMinHarmonicShare * total_var)) {
     r.separation_note = fmt::format("the first harmonic carries only {:.0f} % of the variance of η at {}, not a "
                                     "regular wave but a transient or noise",
-                                    100 * harmonic_var / total_var, fmt::join(r.separation_gauges, ", "));
-    r.incident.reset();
-  } else if (r.incident->coefficient > RunAnalysis::kMaxReflection) {
+                                    total_var > 0 ? 100 * harmonic_var / total_var : 0.0, where);
+  } else if (!(whole->coefficient <= RunAnalysis::kMaxReflection)) {
     r.separation_note = fmt::format("K_r = {:.2f} > {}, more reflected than incident, not a steady train of "
                                     "incident and reflected waves",
-                                    r.incident->coefficient, RunAnalysis::kMaxReflection);
-    r.incident.reset();
+                                    whole->coefficient, RunAnalysis::kMaxReflection);
+  } else if (!first || !second || !(std::abs(first->incident - second->incident) <=
+               RunAnalysis::kSteadyIncident * 0.5 * (first->incident + second->incident))) {
+    r.separation_note = fmt::format("the incident height is not steady: H_I = {:.4f} m over {:g}–{:g} s, {:.4f} m "
+                                    "over {:g}–{:g} s",
+                                    first->incident, t0, mid, second->incident, mid, t1);
+  } else {
+    r.incident = whole;
+    r.incident_halves = {first->incident, second->incident};
+    r.separation_gauges = names;
   }
-  if (!r.incident) r.separation_gauges.clear();
 }
 
 void analyze_gauges(RunAnalysis& r, const CsvTable& g, const Case& c) {
@@ -406,21 +421,23 @@ std::string run_markdown(const RunAnalysis& r) {
     }
     if (r.incident) {
       const IncidentReflected& w = *r.incident;
-      s += fmt::format("\nIncident and reflected waves, from the first harmonic at {} (the gauges on the flat bed; "
-                       "least squares of Mansard & Funke 1980, for two gauges that of Goda & Suzuki 1976): "
-                       "H_I = {} m, H_R = {} m, K_r = {:.3f}.\n",
-                       fmt::join(r.separation_gauges, ", "), num(w.incident, 4), num(w.reflected, 4), w.coefficient);
-      s += fmt::format("\nHeight reaching the structure: the incident H_I = {} m, {:.2f} × the target. The "
-                       "zero-crossing heights above hold the reflected wave too, and near a node of the standing "
-                       "wave a gauge counts two waves a period.\n\n",
+      s += fmt::format("\nIncident and reflected waves, from the first harmonic at {} (the gauges where the depth is "
+                       "d; least squares of Mansard & Funke 1980, for two gauges that of Goda & Suzuki 1976): "
+                       "H_I = {} m ({} and {} m over the two halves of the window), H_R = {} m, K_r = {:.3f}.\n",
+                       fmt::join(r.separation_gauges, ", "), num(w.incident, 4), num(r.incident_halves[0], 4),
+                       num(r.incident_halves[1], 4), num(w.reflected, 4), w.coefficient);
+      s += fmt::format("\nHeight reaching the structure: the incident H_I = {} m, {:.2f} × the target (a "
+                       "first-harmonic height). The zero-crossing heights above hold the reflected wave too, and "
+                       "near a node of the standing wave a gauge counts two waves a period.\n\n",
                        num(w.incident, 4), w.incident / r.height);
-    } else if (r.structure_gauge) {
-      const GaugeHeights& g = r.gauges[*r.structure_gauge];
-      s += fmt::format("\nHeight reaching the structure: H = {} m at {} (the gauge nearest the structure), {:.2f} "
-                       "× the target; it holds the reflected wave too (incident and reflected waves not "
-                       "separated: {}).\n\n",
-                       num(g.mean, 4), g.name, g.mean / r.height, r.separation_note);
     } else {
+      s += fmt::format("\nIncident and reflected waves not separated: {}.\n", r.separation_note);
+      if (r.structure_gauge) {
+        const GaugeHeights& g = r.gauges[*r.structure_gauge];
+        s += fmt::format("\nHeight reaching the structure: H = {} m at {} (the gauge nearest the structure), "
+                         "{:.2f} × the target; it holds the reflected wave too.\n",
+                         num(g.mean, 4), g.name, g.mean / r.height);
+      }
       s += "\n";
     }
   }
@@ -510,21 +527,23 @@ std::string run_json(const RunAnalysis& r) {
     j.field("H_std", g.std).field("H_max", g.max).field("T_mean", g.period).end_object();
   }
   j.end_array();
+  j.begin_object("incident_reflected").field("separated", r.incident.has_value());
+  j.begin_array("gauges");
+  for (const std::string& name : r.separation_gauges) j.item(name);
+  j.end_array();
   if (r.incident) {
-    j.begin_object("incident_reflected").begin_array("gauges");
-    for (const std::string& name : r.separation_gauges) j.item(name);
-    j.end_array().field("H_I", r.incident->incident).field("H_R", r.incident->reflected);
-    j.field("K_r", r.incident->coefficient).end_object();
-    j.begin_object("structure_height").field("method", "incident").field("H", r.incident->incident).end_object();
-  } else if (r.structure_gauge) {
-    j.begin_object("incident_reflected").field("refused", r.separation_note).end_object();
-    const GaugeHeights& g = r.gauges[*r.structure_gauge];
-    j.begin_object("structure_height").field("method", "gauge").field("gauge", g.name).field("x", g.x);
-    j.field("H", g.mean).end_object();
+    j.field("H_I", r.incident->incident).field("H_R", r.incident->reflected).field("K_r", r.incident->coefficient);
+    j.begin_array("H_I_halves").item(r.incident_halves[0]).item(r.incident_halves[1]).end_array();
   } else {
-    j.null_field("incident_reflected");
-    j.null_field("structure_height");
+    j.field("note", r.separation_note);
   }
+  j.end_object();
+  j.begin_object("structure_height").field("method", r.structure_height_method());
+  if (!r.incident && r.structure_gauge) {
+    const GaugeHeights& g = r.gauges[*r.structure_gauge];
+    j.field("gauge", g.name).field("x", g.x);
+  }
+  j.field("H", r.structure_height()).end_object();
   if (r.has_overtopping) {
     j.begin_object("overtopping").field("total", r.overtopping_total).field("counted_waves", r.overtopping_counted);
     j.field("per_wave", counted ? r.overtopping_counted / static_cast<double>(counted) : kNaN).end_object();
@@ -633,7 +652,7 @@ std::map<long long, std::vector<const RunAnalysis*>> groups(const std::vector<co
 std::string sweep_table(const std::vector<const RunAnalysis*>& runs, const char* first_label,
                         double (*first)(const RunAnalysis&), bool formulas) {
   std::string s = fmt::format("| {} | run | waves | F1 mean | F1 std | F1 max | F2 mean | F2 max | F2 waves |{}\n",
-                              first_label, formulas ? " Goda F: H, H measured | Goda–Takahashi F: H, H measured |" : "");
+                              first_label, formulas ? " Goda F: target, measured H | Goda–Takahashi F: target, measured H |" : "");
   s += fmt::format("|---|---|---|---|---|---|---|---|---|{}\n", formulas ? "---|---|" : "");
   for (const RunAnalysis* r : runs) {
     s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |", num(first(*r), 3), r->name, counted_waves(*r),
@@ -722,6 +741,11 @@ std::optional<FormulaComparison> breakwater_formulas(const RunAnalysis& r) {
 double RunAnalysis::structure_height() const {
   if (incident) return incident->incident;
   return structure_gauge ? gauges[*structure_gauge].mean : kNaN;
+}
+
+std::string RunAnalysis::structure_height_method() const {
+  if (incident) return "incident";
+  return structure_gauge ? "gauge" : "none";
 }
 
 RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
@@ -820,21 +844,23 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
   if (!formulas) md += "The Goda / Goda–Takahashi forces and the PROVERBS regime are not available in this build.\n";
   write_text(out / "summary.md", md);
 
-  std::string csv = "run,dir,depth,height,period,H_structure,waves,F1_mean,F1_std,F1_max,F1_min,F2_count,F2_mean,"
+  std::string csv = "run,dir,depth,height,period,H_structure,H_structure_method,waves,F1_mean,F1_std,F1_max,F1_min,F2_count,F2_mean,"
                     "F2_std,F2_max,F2_min,overtopping_per_wave,goda_F,takahashi_F,goda_F_measured,takahashi_F_measured\n";
   JsonWriter j;
   j.begin_object().field("t_from", runs.front().options.t_from).begin_array("runs");
   for (const RunAnalysis* r : sorted) {
     csv += fmt::format("{},{}", csv_text(r->name), csv_text(r->dir));
-    for (double v : {r->depth, r->height, r->period, r->structure_height(), static_cast<double>(counted_waves(*r)),
-                     r->cv.f1.mean, r->cv.f1.std, r->cv.f1.max, r->cv.f1.min, static_cast<double>(r->cv.f2.count),
+    for (double v : {r->depth, r->height, r->period, r->structure_height()}) csv += fmt::format(",{}", v);
+    csv += "," + r->structure_height_method();
+    for (double v : {static_cast<double>(counted_waves(*r)), r->cv.f1.mean, r->cv.f1.std, r->cv.f1.max, r->cv.f1.min, static_cast<double>(r->cv.f2.count),
                      r->cv.f2.mean, r->cv.f2.std, r->cv.f2.max, r->cv.f2.min, overtopping_per_wave(*r), goda_F(*r),
                      takahashi_F(*r), goda_F_measured(*r), takahashi_F_measured(*r)}) {
       csv += fmt::format(",{}", v);
     }
     csv += "\n";
     j.begin_object().field("name", r->name).field("dir", r->dir).field("depth", r->depth).field("height", r->height);
-    j.field("period", r->period).field("H_structure", r->structure_height()).field("waves", counted_waves(*r));
+    j.field("period", r->period).field("H_structure", r->structure_height());
+    j.field("H_structure_method", r->structure_height_method()).field("waves", counted_waves(*r));
     stats_json(j, "F1", r->cv.f1);
     stats_json(j, "F2", r->cv.f2);
     j.field("overtopping_per_wave", overtopping_per_wave(*r));

@@ -29,6 +29,7 @@
 //                                         height (runs of one d)
 #pragma once
 
+#include <array>
 #include <cstdio>
 #include <limits>
 #include <optional>
@@ -125,19 +126,30 @@ struct RunAnalysis {
   std::vector<GaugeHeights> gauges;
   // The gauge nearest the structure: the largest x with waves (in front of caisson_face_x when known).
   std::optional<std::size_t> structure_gauge;
-  // The incident and reflected waves, separated at the gauges on the flat bed (physics/wave_analysis.hpp):
-  // those where the depth is within kFlatBed of d (over the bed under them, from the case's walls), from
-  // the first harmonic over [t_from, the end of the gauge series]. None with fewer than two such gauges,
-  // spacings the separation refuses, or less than two periods of series after t_from; and none where the
-  // gauges do not see a steady train of incident and reflected regular waves: the first harmonic carries
-  // less than kMinHarmonicShare of η's variance at them (summed over the gauges: a gauge at a node has
-  // little of either), or K_r > kMaxReflection (a structure reflects at most what reaches it; the margin
-  // allows for the fit). Then separation_note says why.
-  static constexpr double kFlatBed = 0.05;           // [-] of d
+  // The incident and reflected waves (physics/wave_analysis.hpp), separated at the gauges in front of the
+  // structure where the depth is within kLevelBed of d (over the bed under them, from the case's walls;
+  // in the breakwater cases SL1 on the flume's bed and SL2, 2 cm up the mound's slope and 7 mm above the
+  // bed), from the first harmonic over [t_from, the end of the gauge series]. The incident wave travels
+  // towards +x (the piston at the left end, DESIGN.md §3). H_I is a first-harmonic height, 2|a_I|: for the
+  // steep waves of the shallow cases the crest-to-trough height is somewhat larger. None (and
+  // separation_note says why) with:
+  // - fewer than two such gauges with finite values over most of the window, or spacings the separation
+  //   refuses, or less than two periods of series after t_from;
+  // - no regular wave: the first harmonic carries less than kMinHarmonicShare of η's variance (summed
+  //   over the gauges: a gauge at a node has little of either);
+  // - K_r > kMaxReflection: a structure reflects at most what reaches it; beyond this margin the fit is
+  //   not of an incident and a reflected wave;
+  // - an incident height that is not steady: H_I of the window's two halves differ by more than
+  //   kSteadyIncident of their mean (in the 40 s case-8 run they differ by 7 %; a train still ramping up
+  //   differs by more). The reflected wave may still be building up over a short window: K_r is then its
+  //   mean over the window.
+  static constexpr double kLevelBed = 0.05;          // [-] of d
   static constexpr double kMinHarmonicShare = 0.5;   // [-]
   static constexpr double kMaxReflection = 1.2;      // [-]
+  static constexpr double kSteadyIncident = 0.15;    // [-]
   std::vector<std::string> separation_gauges;
   std::optional<IncidentReflected> incident;
+  std::array<double, 2> incident_halves{};  // H_I over the window's first and second half [m]
   std::string separation_note;
   bool has_overtopping = false;
   double overtopping_total = 0;    // at the end of the series [m²/m]
@@ -151,6 +163,8 @@ struct RunAnalysis {
   // The measured height reaching the structure [m]: the incident height when the waves are separated,
   // else the zero-crossing height at the structure's gauge (NaN without gauges).
   double structure_height() const;
+  // How structure_height() was measured: "incident", "gauge" or "none".
+  std::string structure_height_method() const;
 };
 
 // Reads and analyses one run directory. InputError (one line) for a missing directory or file, an unusable

@@ -43,14 +43,24 @@ Harmonic fit_harmonic(std::span<const double> t, std::span<const double> eta, do
                       double t_to) {
   Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
   Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  double sum = 0, sum2 = 0;
+  std::size_t n = 0;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (!(t[i] >= t_from && t[i] <= t_to && std::isfinite(eta[i]))) continue;
     const Eigen::Vector3d row(1.0, std::cos(omega * t[i]), std::sin(omega * t[i]));
     ata += row * row.transpose();
     atb += row * eta[i];
+    sum += eta[i];
+    sum2 += eta[i] * eta[i];
+    ++n;
   }
   const Eigen::Vector3d x = ata.ldlt().solve(atb);
   Harmonic h;
+  h.samples = n;
+  if (n > 0) {
+    const double mean = sum / static_cast<double>(n);
+    h.variance = std::max(0.0, sum2 / static_cast<double>(n) - mean * mean);
+  }
   h.mean = x[0];
   h.amplitude = std::hypot(x[1], x[2]);
   h.phase = std::atan2(x[2], x[1]);
@@ -60,6 +70,7 @@ Harmonic fit_harmonic(std::span<const double> t, std::span<const double> eta, do
 std::optional<IncidentReflected> separate_incident_reflected(std::span<const double> x,
                                                              std::span<const std::complex<double>> z, double k) {
   if (x.size() != z.size()) throw std::invalid_argument("separate_incident_reflected: x and z differ in length");
+  if (!(k > 0)) throw std::invalid_argument("separate_incident_reflected: k must be > 0");
   using C = std::complex<double>;
   const double n = static_cast<double>(x.size());
   C p = 0, q = 0, s = 0;

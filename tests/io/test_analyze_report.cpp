@@ -182,9 +182,9 @@ TEST(AnalyzeReport, ForceMaximaHeightsOvertoppingAndPressureOfASyntheticRun) {
   EXPECT_NEAR(r.cv.raw_max.max, kBase + 1000, 1.0);
 
   // Gauges: the local heights of the standing wave; the structure's gauge is the last (largest x). All four
-  // stand on the flume's flat bed, so the separation uses them all and gives back the incident and the
-  // reflected wave (to the harmonic fit's leak over a window of 15.4 periods, 1e−5 m), and the height
-  // reaching the structure is the incident one.
+  // stand on the flume's level bed, so the separation uses them all and gives back the incident and the
+  // reflected wave (a pure first harmonic: exact to the rounding of the series, written with 17 digits),
+  // and the height reaching the structure is the incident one.
   ASSERT_EQ(r.gauges.size(), 4u);
   const double k = 2 * std::numbers::pi / r.length;
   for (std::size_t g = 0; g < 4; ++g) {
@@ -196,10 +196,13 @@ TEST(AnalyzeReport, ForceMaximaHeightsOvertoppingAndPressureOfASyntheticRun) {
   EXPECT_EQ(r.gauges[*r.structure_gauge].name, "WALL");
   EXPECT_EQ(r.separation_gauges, (std::vector<std::string>{"G1", "G2", "G3", "WALL"}));
   ASSERT_TRUE(r.incident);
-  EXPECT_NEAR(r.incident->incident, 2 * kIncident, 1e-4);
-  EXPECT_NEAR(r.incident->reflected, 2 * kReflected, 1e-4);
-  EXPECT_NEAR(r.incident->coefficient, kReflected / kIncident, 2e-3);
+  EXPECT_NEAR(r.incident->incident, 2 * kIncident, 1e-9);
+  EXPECT_NEAR(r.incident->reflected, 2 * kReflected, 1e-9);
+  EXPECT_NEAR(r.incident->coefficient, kReflected / kIncident, 1e-8);
+  EXPECT_NEAR(r.incident_halves[0], 2 * kIncident, 1e-9);
+  EXPECT_NEAR(r.incident_halves[1], 2 * kIncident, 1e-9);
   EXPECT_DOUBLE_EQ(r.structure_height(), r.incident->incident);
+  EXPECT_EQ(r.structure_height_method(), "incident");
 
   ASSERT_TRUE(r.has_overtopping);
   double expected = 0;
@@ -255,10 +258,20 @@ TEST(AnalyzeReport, SeparationRefusedWithoutARegularIncidentAndReflectedWave) {
     return 0.01 * std::cos(w * t - k * x) + noise(rng);
   });
   EXPECT_FALSE(noisy.incident);
-  EXPECT_NE(noisy.separation_note.find("the first harmonic carries only 1"), std::string::npos) << noisy.separation_note;
+  const std::size_t at = noisy.separation_note.find("the first harmonic carries only ");
+  ASSERT_NE(at, std::string::npos) << noisy.separation_note;
+  EXPECT_NEAR(std::stoi(noisy.separation_note.substr(at + 32)), 11, 2) << noisy.separation_note;  // 1/9 of the variance
+  EXPECT_EQ(noisy.structure_height_method(), "gauge");
   write_run_report(noisy);
   EXPECT_NE(slurp(noisy.dir + "/report/summary.md").find("not separated: the first harmonic carries only"),
             std::string::npos);
+  EXPECT_NE(slurp(noisy.dir + "/report/summary.json").find("\"separated\": false"), std::string::npos);
+  // A train whose height grows over the window (a ramp still going on): the two halves differ.
+  const RunAnalysis ramp = with_gauges("ramping", [&](double t, double x) {
+    return 0.05 * std::min(1.0, t / kEnd) * std::cos(w * t - k * x);
+  });
+  EXPECT_FALSE(ramp.incident);
+  EXPECT_NE(ramp.separation_note.find("the incident height is not steady"), std::string::npos) << ramp.separation_note;
 }
 
 TEST(AnalyzeReport, WritesTheReportFiles) {
@@ -285,9 +298,11 @@ TEST(AnalyzeReport, WritesTheReportFiles) {
   const std::string md = slurp(dir + "/report/summary.md");
   EXPECT_NE(md.find(fmt::format("| F1, control volume | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} |", r.cv.f1.count,
                                 r.cv.f1.mean, r.cv.f1.std, r.cv.f1.max, r.cv.f1.min)), std::string::npos) << md;
-  EXPECT_NE(md.find("from the first harmonic at G1, G2, G3, WALL"), std::string::npos) << md;
-  EXPECT_NE(md.find(fmt::format("H_I = {:.4f} m, H_R = {:.4f} m, K_r = {:.3f}", r.incident->incident,
-                                r.incident->reflected, r.incident->coefficient)), std::string::npos) << md;
+  EXPECT_NE(md.find(fmt::format("H_I = {:.4f} m ({:.4f} and {:.4f} m over the two halves of the window), H_R = "
+                                "{:.4f} m, K_r = {:.3f}", r.incident->incident, r.incident_halves[0],
+                                r.incident_halves[1], r.incident->reflected, r.incident->coefficient)),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("at G1, G2, G3, WALL (the gauges where the depth is d;"), std::string::npos) << md;
   EXPECT_NE(md.find(fmt::format("Height reaching the structure: the incident H_I = {:.4f} m", r.incident->incident)),
             std::string::npos) << md;
   EXPECT_NE(md.find("Formulas and loading regime\n\nNot available"), std::string::npos);
@@ -296,6 +311,8 @@ TEST(AnalyzeReport, WritesTheReportFiles) {
   EXPECT_NE(json.find(fmt::format("\"mean\": {}", r.cv.f1.mean)), std::string::npos);
   EXPECT_NE(json.find("\"formulas\": null"), std::string::npos);
   EXPECT_NE(json.find("\"breakwater\": null"), std::string::npos);
+  EXPECT_NE(json.find("\"separated\": true"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"method\": \"incident\""), std::string::npos);
 }
 
 TEST(AnalyzeReport, SweepTablesAgainstDepthAndHeight) {
@@ -313,7 +330,8 @@ TEST(AnalyzeReport, SweepTablesAgainstDepthAndHeight) {
   std::getline(lines, first);
   std::getline(lines, second);
   std::getline(lines, third);
-  EXPECT_EQ(header.rfind("run,dir,depth,height,period,H_structure,waves,F1_mean", 0), 0u);
+  EXPECT_EQ(header.rfind("run,dir,depth,height,period,H_structure,H_structure_method,waves,F1_mean", 0), 0u);
+  EXPECT_NE(first.find(fmt::format(",{},incident,", runs[1].structure_height())), std::string::npos) << first;
   EXPECT_EQ(first.rfind("sweep_a,", 0), 0u);  // by depth, then height
   EXPECT_EQ(second.rfind("sweep_b,", 0), 0u);
   EXPECT_EQ(third.rfind("sweep_c,", 0), 0u);
@@ -372,11 +390,11 @@ TEST(AnalyzeReport, FormulasAndRegimeBesideTheMaximaWithABreakwater) {
   EXPECT_NE(md.find("PROVERBS regime: **slightly-breaking**"), std::string::npos) << md;
   EXPECT_NE(md.find("Goda–Takahashi (1994)"), std::string::npos);
   // SL3 (x = 3.94 m) stands on the mound's slope, 0.11 m above the bed: only SL1 and SL2 (2 cm past the toe,
-  // 7 mm above the bed) enter the separation. Their 0.28 m spacing is 0.14 L.
+  // 7 mm above the bed: the depth within 5 % of d) enter the separation. Their 0.28 m spacing is 0.14 L.
   EXPECT_EQ(r.separation_gauges, (std::vector<std::string>{"SL1", "SL2"}));
   ASSERT_TRUE(r.incident);
-  EXPECT_NEAR(r.incident->incident, 2 * kIncident, 1e-4);
-  EXPECT_NEAR(r.incident->coefficient, kReflected / kIncident, 2e-3);
+  EXPECT_NEAR(r.incident->incident, 2 * kIncident, 1e-9);
+  EXPECT_NEAR(r.incident->coefficient, kReflected / kIncident, 1e-8);
   // Beside them the formulas for the measured height (here 0.10 m, the incident wave).
   const BreakwaterAssessment m = assess_breakwater(*r.section, r.structure_height(), 1.3, 1.0, BermWidth::kEquivalent, 1000, 9.81);
   EXPECT_DOUBLE_EQ(r.formulas->measured_height, r.structure_height());

@@ -67,7 +67,8 @@ TEST(WaveAnalysis, SeparationRecoversIncidentAndReflectedWaves) {
     }
     const auto r = separate_incident_reflected(xs, z, k);
     ASSERT_TRUE(r.has_value());
-    // The fit over 23 periods leaves the second harmonic's leak into the first below 1e−5 m.
+    // The fit over 23.1 periods (not a whole number) lets the second harmonic leak into the first: the
+    // separated heights are off by up to 3e−5 m, a third of the tolerance.
     EXPECT_NEAR(r->incident, 2 * a_i, 1e-4) << xs.size() << " gauges";
     EXPECT_NEAR(r->reflected, 2 * a_r, 1e-4);
     EXPECT_NEAR(r->coefficient, a_r / a_i, 3e-3);

@@ -106,7 +106,9 @@ TEST(Breakwater, DemoCase8RunsThroughAnalyze) {
   const double h_structure = r.structure_height();
   EXPECT_GT(h_structure, 0.06);
   EXPECT_LT(h_structure, 0.24);
-  // The caisson reflects much of the wave and no more than all of it (the 5 % allows for the fit).
+  // The caisson reflects a good part of the wave and at most all of it. The window (2 to 5.5 s, 2.7 periods)
+  // is short and the reflection still builds up in it, so K_r is its mean over the window (0.47 on this
+  // build); the 5 % above 1 allows for the fit's error over so few periods.
   ASSERT_TRUE(r.incident);
   EXPECT_EQ(r.separation_gauges, (std::vector<std::string>{"SL1", "SL2"}));
   EXPECT_GT(r.incident->coefficient, 0.2);
