@@ -233,6 +233,7 @@ void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
 }
 
 void analyze_gauges(RunAnalysis& r, const CsvTable& g, const Case& c) {
+  if (g["t"].empty()) return;  // a header without rows: a run stopped before its first sample
   for (const std::string& name : g.columns) {
     if (name == "t") continue;
     GaugeHeights h;
