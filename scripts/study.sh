@@ -13,7 +13,9 @@
 # - The others are started.
 # SIGINT, SIGTERM or SIGHUP (Ctrl-C, a batch system's stop, a closed terminal) stop the running case once,
 # after a checkpoint, and the script with exit status 4. Only one study.sh works in OUT at a time
-# (OUT/.lock, held by the running case too).
+# (OUT/.lock, held by the running case too: after a kill -9 of the script its case runs on to its end).
+# A checkpoint resumes only with the build that wrote it: for a study that spans changes to the code,
+# point WAVESPH at a copy of the binary.
 #
 # Usage: scripts/study.sh [OUT] [--cases 1,8,14] [--threads N] [--end-time T] [--from T] [--set key=value]…
 #                         [--no-plots]
@@ -50,17 +52,24 @@ while [[ $# -gt 0 ]]; do
   esac
   shift 2
 done
+set -f  # no globbing of the case list
+[[ -n ${cases// /} ]] || bad "--cases: no case given"
 declare -A seen=()
 for n in $cases; do
-  [[ $n =~ ^[0-9]+$ ]] && ((10#$n >= 1 && 10#$n <= 14)) || bad "--cases: '$n' is not a case number from 1 to 14"
+  [[ $n =~ ^0*([1-9]|1[0-4])$ ]] || bad "--cases: '$n' is not a case number from 1 to 14"
   [[ -z ${seen[$((10#$n))]:-} ]] || bad "--cases: case $n given twice"
   seen[$((10#$n))]=1
 done
-if [[ ${#end[@]} -gt 0 ]] && ! awk -v t="${end[1]}" 'BEGIN { exit !(t + 0 == t && t > 0) }'; then
+number='^([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$'
+if [[ ${#end[@]} -gt 0 ]] && ! [[ ${end[1]} =~ $number ]] || ! awk -v t="${end[1]:-1}" 'BEGIN { exit !(t > 0) }'; then
   bad "--end-time: '${end[1]}' is not a time > 0 [s]"
 fi
+[[ ${#from[@]} -eq 0 || ${from[1]} =~ $number ]] || bad "--from: '${from[1]}' is not a time ≥ 0 [s]"
 
 out=$(realpath -m -- "$out")
+mkdir -p "$out" || exit 1
+exec 9>"$out/.lock" || bad "cannot open $out/.lock"
+flock -n 9 || bad "another study.sh, or a case it started, is working in $out"
 if [[ -n ${WAVESPH:-} ]]; then
   exe=$(command -v -- "$WAVESPH") && exe=$(realpath -- "$exe") || bad "WAVESPH=$WAVESPH: no such program"
 else
@@ -68,23 +77,24 @@ else
   "$repo/scripts/build.sh" release >/dev/null || exit 1
 fi
 cd "$repo"
-mkdir -p "$out" || exit 1
-exec 9>"$out/.lock"
-flock -n 9 || bad "another study.sh is working in $out"
 
 # The case's end: --end-time, else time.end of the run directory's case.toml.
 end_of() { [[ ${#end[@]} -gt 0 ]] && echo "${end[1]}" || awk '/^\[/ { s = $0 } s == "[time]" && $1 == "end" { print $3 }' "$1/case.toml"; }
 # The simulated time the run reached: the last row of its diagnostics.
 reached_of() { tail -n 1 "$1/series/diagnostics.csv" | cut -d, -f1; }
 
-child=0
-trap '[[ $child -gt 0 ]] && kill -INT "$child" 2>/dev/null' INT TERM HUP
-run_case() {  # the command, in its own session (a terminal's Ctrl-C reaches it once, through the trap)
+# A stop (SIGINT, SIGTERM, SIGHUP) is passed on once, as SIGTERM, to the running case, which checkpoints and
+# exits 4 (SIGINT could be ignored by a command started in the background before its handler is set);
+# between cases and during the analysis it stops the script before its next step.
+child=0 stopped=0
+trap 'stopped=1; ((child)) && kill -TERM "$child" 2>/dev/null' INT TERM HUP
+stop_if_asked() { ((stopped)) && { echo "study: stopped; call study.sh again to go on" >&2; exit 4; }; }
+run_case() {  # the command, in its own session: a terminal's Ctrl-C reaches it only through the trap
   setsid "$@" &
   child=$!
+  ((stopped)) && kill -TERM "$child" 2>/dev/null
   local status
-  wait "$child"; status=$?
-  while kill -0 "$child" 2>/dev/null; do wait "$child"; status=$?; done  # a trapped signal ends a wait early
+  while wait "$child"; status=$?; ((status > 128)) && kill -0 "$child" 2>/dev/null; do :; done  # a trap ends a wait early
   child=0
   return "$status"
 }
@@ -94,8 +104,10 @@ for n in $cases; do
   nn=$(printf "%02d" "$((10#$n))")
   dir=$out/case$nn
   dirs+=("$dir")
-  if [[ -f $dir/study_done ]] &&
-     awk -v a="$(cat "$dir/study_done")" -v b="$(end_of "$dir")" 'BEGIN { exit !(a + 1e-9 >= b) }'; then
+  stop_if_asked
+  goal=$(end_of "$dir" 2>/dev/null)
+  if [[ -f $dir/study_done && -n $goal ]] &&
+     awk -v a="$(cat "$dir/study_done")" -v b="$goal" 'BEGIN { exit !(a != "" && a + 1e-9 >= b + 0) }'; then
     echo "study: case $nn done already (to t = $(cat "$dir/study_done") s): $dir"
     continue
   fi
@@ -109,11 +121,16 @@ for n in $cases; do
   fi
   status=$?
   if [[ $status -ne 0 ]]; then
-    echo "study: case $nn did not finish (exit status $status); call study.sh again to go on" >&2
+    if [[ $status -eq 4 ]]; then
+      echo "study: case $nn did not finish (exit status 4, stopped after a checkpoint); call study.sh again to go on" >&2
+    else
+      echo "study: case $nn did not finish (exit status $status: see $dir/log.txt)" >&2
+    fi
     exit "$status"
   fi
   reached_of "$dir" > "$dir/study_done"
 done
+stop_if_asked
 sweep=()
 [[ ${#dirs[@]} -gt 1 ]] && sweep=(-o "$out/sweep_report")
 "$exe" analyze "${dirs[@]}" "${sweep[@]}" "${from[@]}" "${plots[@]}"

@@ -181,38 +181,40 @@ void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
   const double t0 = r.options.t_from, t1 = t.back(), mid = 0.5 * (t0 + t1);
   const auto in_window = static_cast<std::size_t>(std::count_if(t.begin(), t.end(), [&](double v) { return v >= t0; }));
   std::vector<std::string> names;
+  std::vector<double> xs;
+  std::vector<std::complex<double>> zs;
+  double harmonic_var = 0, total_var = 0;  // Σ A²/2 and Σ var(η) over the gauges, whole window [m²]
   for (const GaugeHeights& h : r.gauges) {
     if (!std::isfinite(h.x) || (r.breakwater && !(h.x < r.breakwater->face_x))) continue;
     const double depth = r.z_swl - bed_z_at(c.walls, h.x, r.z_swl);
     if (!(std::abs(depth - r.depth) <= RunAnalysis::kLevelBed * r.depth)) continue;
-    // A gauge with finite values in less than half the window (a dry gauge) is left out.
-    if (2 * fit_harmonic(t, g[h.name], omega, t0, t1).samples < in_window) continue;
+    const Harmonic a = fit_harmonic(t, g[h.name], omega, t0, t1);
+    if (2 * a.samples < in_window) continue;  // finite values in less than half the window: a dry gauge
     names.push_back(h.name);
+    xs.push_back(h.x);
+    zs.push_back(std::polar(a.amplitude, -a.phase));
+    harmonic_var += 0.5 * a.amplitude * a.amplitude;
+    total_var += a.variance;
   }
-  double harmonic_var = 0, total_var = 0;  // Σ A²/2 and Σ var(η) over the gauges, whole window [m²]
-  const auto separate = [&](double from, double to) {
-    std::vector<double> xs;
-    std::vector<std::complex<double>> zs;
+  // H_I over one half of the window (NaN where the separation is refused).
+  const auto half = [&](double from, double to) {
+    std::vector<std::complex<double>> zh;
     for (const std::string& name : names) {
       const Harmonic a = fit_harmonic(t, g[name], omega, from, to);
-      if (from == t0 && to == t1) {
-        harmonic_var += 0.5 * a.amplitude * a.amplitude;
-        total_var += a.variance;
-      }
-      for (const GaugeHeights& h : r.gauges) {
-        if (h.name == name) xs.push_back(h.x);
-      }
-      zs.push_back(std::polar(a.amplitude, -a.phase));
+      zh.push_back(std::polar(a.amplitude, -a.phase));
     }
-    return separate_incident_reflected(xs, zs, k);
+    const std::optional<IncidentReflected> s = separate_incident_reflected(xs, zh, k);
+    return s ? s->incident : kNaN;
   };
-  const std::optional<IncidentReflected> whole = separate(t0, t1);
-  const std::optional<IncidentReflected> first = separate(t0, mid), second = separate(mid, t1);
+  const std::optional<IncidentReflected> whole = separate_incident_reflected(xs, zs, k);
   const std::string where = fmt::format("{}", fmt::join(names, ", "));
   if (!whole) {
     r.separation_note = names.size() < 2 ? "fewer than two gauges where the depth is d"
                                          : fmt::format("the spacing of {} is too close to a multiple of L/2", where);
-  } else if (!(whole->incident > 0) || !(harmonic_var >= RunAnalysis::kMinHarmonicShare * total_var)) {
+    return;
+  }
+  const double first = half(t0, mid), second = half(mid, t1);
+  if (!(whole->incident > 0) || !(harmonic_var >= RunAnalysis::kMinHarmonicShare * total_var)) {
     r.separation_note = fmt::format("the first harmonic carries only {:.0f} % of the variance of η at {}, not a "
                                     "regular wave but a transient or noise",
                                     total_var > 0 ? 100 * harmonic_var / total_var : 0.0, where);
@@ -220,14 +222,13 @@ void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
     r.separation_note = fmt::format("K_r = {:.2f} > {}, more reflected than incident, not a steady train of "
                                     "incident and reflected waves",
                                     whole->coefficient, RunAnalysis::kMaxReflection);
-  } else if (!first || !second || !(std::abs(first->incident - second->incident) <=
-               RunAnalysis::kSteadyIncident * 0.5 * (first->incident + second->incident))) {
+  } else if (!(std::abs(first - second) <= RunAnalysis::kSteadyIncident * 0.5 * (first + second))) {
     r.separation_note = fmt::format("the incident height is not steady: H_I = {:.4f} m over {:g}–{:g} s, {:.4f} m "
                                     "over {:g}–{:g} s",
-                                    first->incident, t0, mid, second->incident, mid, t1);
+                                    first, t0, mid, second, mid, t1);
   } else {
     r.incident = whole;
-    r.incident_halves = {first->incident, second->incident};
+    r.incident_halves = {first, second};
     r.separation_gauges = names;
   }
 }
@@ -774,6 +775,7 @@ RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
   r.berm_width = scene.berm_width;
 
   analyze_force(r, read_series(required_file(d / "series", "caisson_force.csv", "the caisson force series")));
+  r.separation_note = "no gauge series (series/gauges.csv)";  // until analyze_gauges finds one
   if (fs::is_regular_file(d / "series" / "gauges.csv")) analyze_gauges(r, read_series(d / "series" / "gauges.csv"), c);
   if (fs::is_regular_file(d / "series" / "diagnostics.csv")) {
     const CsvTable diag = read_series(d / "series" / "diagnostics.csv");

@@ -133,16 +133,16 @@ struct RunAnalysis {
   // towards +x (the piston at the left end, DESIGN.md §3). H_I is a first-harmonic height, 2|a_I|: for the
   // steep waves of the shallow cases the crest-to-trough height is somewhat larger. None (and
   // separation_note says why) with:
-  // - fewer than two such gauges with finite values over most of the window, or spacings the separation
+  // - fewer than two such gauges with finite values over at least half the window, or spacings the separation
   //   refuses, or less than two periods of series after t_from;
   // - no regular wave: the first harmonic carries less than kMinHarmonicShare of η's variance (summed
   //   over the gauges: a gauge at a node has little of either);
   // - K_r > kMaxReflection: a structure reflects at most what reaches it; beyond this margin the fit is
   //   not of an incident and a reflected wave;
   // - an incident height that is not steady: H_I of the window's two halves differ by more than
-  //   kSteadyIncident of their mean (in the 40 s case-8 run they differ by 7 %; a train still ramping up
-  //   differs by more). The reflected wave may still be building up over a short window: K_r is then its
-  //   mean over the window.
+  //   kSteadyIncident of their mean (7 % in the CI-sized demo over 2–5.5 s, and in the 40 s case-8 run over
+  //   10–23.6 s; a train still ramping up differs by far more). The reflected wave may still be building
+  //   up over a short window: K_r is then its mean over the window.
   static constexpr double kLevelBed = 0.05;          // [-] of d
   static constexpr double kMinHarmonicShare = 0.5;   // [-]
   static constexpr double kMaxReflection = 1.2;      // [-]

@@ -45,25 +45,32 @@ rm "$work/study/case10/study_done"  # killed before it could say it finished
 expect 0 "study: case 10 resumed" -- "${study[@]}" --end-time 7
 done_at 10 7
 
-(flock 9 && sleep 3) 9>"$work/study/.lock" &
-sleep 0.5
-expect 2 "another study.sh is working in $work/study" -- "${study[@]}" --end-time 7
+(flock 9 && touch "$work/locked" && sleep 3) 9>"$work/study/.lock" &
+for _ in $(seq 100); do [ -f "$work/locked" ] && break; sleep 0.1; done
+expect 2 "another study.sh, or a case it started, is working in $work/study" -- "${study[@]}" --end-time 7
 wait
 
 expect 0 "study: case 08 resumed" -- "${study[@]}" --end-time 7.5
 grep -q "study: case 10 resumed" "$work/out" || { echo "FAIL: case 10 not resumed to 7.5 s"; fail=1; }
 for c in 08 10; do done_at "$c" 7.5; done
 
-# A stop from outside: SIGTERM to the script, while case 08 runs on to 20 s.
-"${study[@]}" --end-time 20 > "$work/stop.out" 2>&1 &
+# A stop from outside: SIGTERM to the script's whole process group (as a batch system or a closed terminal
+# sends it), while case 08 runs on to 20 s. The case, in its own session, gets it once, through the script,
+# checkpoints and exits 4 (a second signal would have killed it at once: status 143). The next call resumes
+# it from that checkpoint.
+setsid "${study[@]}" --end-time 20 > "$work/stop.out" 2>&1 &
 pid=$!
-for _ in $(seq 100); do grep -q "case 08 resumed" "$work/stop.out" && break; sleep 0.1; done
-sleep 2
-kill -TERM "$pid"
+for _ in $(seq 200); do grep -q "^resumed from" "$work/stop.out" && break; sleep 0.1; done
+sleep 1
+kill -TERM -- -"$pid"
 wait "$pid"
 got=$?
 [ "$got" -eq 4 ] || { echo "FAIL: the stopped study exited $got, expected 4"; cat "$work/stop.out"; fail=1; }
-grep -q "case 08 did not finish (exit status 4)" "$work/stop.out" || { echo "FAIL: no stop message"; cat "$work/stop.out"; fail=1; }
+grep -q "case 08 did not finish (exit status 4, stopped after a checkpoint)" "$work/stop.out" ||
+  { echo "FAIL: no stop message"; cat "$work/stop.out"; fail=1; }
 [ -f "$work/study/case08/study_done" ] && { echo "FAIL: a stopped case has study_done"; fail=1; }
 pgrep -f "resume $work/study/case08" >/dev/null && { echo "FAIL: the case still runs after the stop"; fail=1; }
+stopped_at=$(grep -oE "stopped by signal 15 at t = [0-9.]+" "$work/stop.out" | grep -oE "[0-9.]+$")
+[ -n "$stopped_at" ] || { echo "FAIL: the case was not stopped by one SIGTERM"; cat "$work/stop.out"; fail=1; }
+expect 0 "resumed from .* at t = ${stopped_at:-none} s" -- "${study[@]}" --end-time "$(awk -v t="${stopped_at:-8}" 'BEGIN { print t + 0.3 }')"
 exit $fail

@@ -272,6 +272,14 @@ TEST(AnalyzeReport, SeparationRefusedWithoutARegularIncidentAndReflectedWave) {
   });
   EXPECT_FALSE(ramp.incident);
   EXPECT_NE(ramp.separation_note.find("the incident height is not steady"), std::string::npos) << ramp.separation_note;
+  // No gauge series at all.
+  const std::string bare = synthetic_run("no_gauges");
+  fs::remove(bare + "/series/gauges.csv");
+  const RunAnalysis none = analyze_run(bare, {});
+  EXPECT_FALSE(none.incident);
+  EXPECT_EQ(none.separation_note, "no gauge series (series/gauges.csv)");
+  EXPECT_EQ(none.structure_height_method(), "none");
+  EXPECT_TRUE(std::isnan(none.structure_height()));
 }
 
 TEST(AnalyzeReport, WritesTheReportFiles) {
