@@ -79,7 +79,10 @@ fi
 cd "$repo"
 
 # The case's end: --end-time, else time.end of the run directory's case.toml.
-end_of() { [[ ${#end[@]} -gt 0 ]] && echo "${end[1]}" || awk '/^\[/ { s = $0 } s == "[time]" && $1 == "end" { print $3 }' "$1/case.toml"; }
+end_of() {
+  if [[ ${#end[@]} -gt 0 ]]; then echo "${end[1]}"; return; fi
+  awk '/^\[/ { s = $0 } s == "[time]" && $1 == "end" { print $3 }' "$1/case.toml"
+}
 # The simulated time the run reached: the last row of its diagnostics.
 reached_of() { tail -n 1 "$1/series/diagnostics.csv" | cut -d, -f1; }
 

@@ -653,8 +653,9 @@ std::map<long long, std::vector<const RunAnalysis*>> groups(const std::vector<co
 
 std::string sweep_table(const std::vector<const RunAnalysis*>& runs, const char* first_label,
                         double (*first)(const RunAnalysis&), bool formulas) {
+  const char* formula_columns = " Goda F: target, measured H | Goda–Takahashi F: target, measured H |";
   std::string s = fmt::format("| {} | run | waves | F1 mean | F1 std | F1 max | F2 mean | F2 max | F2 waves |{}\n",
-                              first_label, formulas ? " Goda F: target, measured H | Goda–Takahashi F: target, measured H |" : "");
+                              first_label, formulas ? formula_columns : "");
   s += fmt::format("|---|---|---|---|---|---|---|---|---|{}\n", formulas ? "---|---|" : "");
   for (const RunAnalysis* r : runs) {
     s += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} |", num(first(*r), 3), r->name, counted_waves(*r),
@@ -847,17 +848,19 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
   if (!formulas) md += "The Goda / Goda–Takahashi forces and the PROVERBS regime are not available in this build.\n";
   write_text(out / "summary.md", md);
 
-  std::string csv = "run,dir,depth,height,period,H_structure,H_structure_method,waves,F1_mean,F1_std,F1_max,F1_min,F2_count,F2_mean,"
-                    "F2_std,F2_max,F2_min,overtopping_per_wave,goda_F,takahashi_F,goda_F_measured,takahashi_F_measured\n";
+  std::string csv = "run,dir,depth,height,period,H_structure,H_structure_method,waves,F1_mean,F1_std,F1_max,"
+                    "F1_min,F2_count,F2_mean,F2_std,F2_max,F2_min,overtopping_per_wave,goda_F,takahashi_F,"
+                    "goda_F_measured,takahashi_F_measured\n";
   JsonWriter j;
   j.begin_object().field("t_from", runs.front().options.t_from).begin_array("runs");
   for (const RunAnalysis* r : sorted) {
     csv += fmt::format("{},{}", csv_text(r->name), csv_text(r->dir));
     for (double v : {r->depth, r->height, r->period, r->structure_height()}) csv += fmt::format(",{}", v);
     csv += "," + r->structure_height_method();
-    for (double v : {static_cast<double>(counted_waves(*r)), r->cv.f1.mean, r->cv.f1.std, r->cv.f1.max, r->cv.f1.min, static_cast<double>(r->cv.f2.count),
-                     r->cv.f2.mean, r->cv.f2.std, r->cv.f2.max, r->cv.f2.min, overtopping_per_wave(*r), goda_F(*r),
-                     takahashi_F(*r), goda_F_measured(*r), takahashi_F_measured(*r)}) {
+    for (double v : {static_cast<double>(counted_waves(*r)), r->cv.f1.mean, r->cv.f1.std, r->cv.f1.max,
+                     r->cv.f1.min, static_cast<double>(r->cv.f2.count), r->cv.f2.mean, r->cv.f2.std, r->cv.f2.max,
+                     r->cv.f2.min, overtopping_per_wave(*r), goda_F(*r), takahashi_F(*r), goda_F_measured(*r),
+                     takahashi_F_measured(*r)}) {
       csv += fmt::format(",{}", v);
     }
     csv += "\n";

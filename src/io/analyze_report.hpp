@@ -133,8 +133,8 @@ struct RunAnalysis {
   // towards +x (the piston at the left end, DESIGN.md §3). H_I is a first-harmonic height, 2|a_I|: for the
   // steep waves of the shallow cases the crest-to-trough height is somewhat larger. None (and
   // separation_note says why) with:
-  // - fewer than two such gauges with finite values over at least half the window, or spacings the separation
-  //   refuses, or less than two periods of series after t_from;
+  // - fewer than two such gauges with finite values over at least half the window, or spacings the
+  //   separation refuses, or less than two periods of series after t_from;
   // - no regular wave: the first harmonic carries less than kMinHarmonicShare of η's variance (summed
   //   over the gauges: a gauge at a node has little of either);
   // - K_r > kMaxReflection: a structure reflects at most what reaches it; beyond this margin the fit is

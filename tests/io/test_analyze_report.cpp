@@ -404,7 +404,8 @@ TEST(AnalyzeReport, FormulasAndRegimeBesideTheMaximaWithABreakwater) {
   EXPECT_NEAR(r.incident->incident, 2 * kIncident, 1e-9);
   EXPECT_NEAR(r.incident->coefficient, kReflected / kIncident, 1e-8);
   // Beside them the formulas for the measured height (here 0.10 m, the incident wave).
-  const BreakwaterAssessment m = assess_breakwater(*r.section, r.structure_height(), 1.3, 1.0, BermWidth::kEquivalent, 1000, 9.81);
+  const BreakwaterAssessment m =
+      assess_breakwater(*r.section, r.structure_height(), 1.3, 1.0, BermWidth::kEquivalent, 1000, 9.81);
   EXPECT_DOUBLE_EQ(r.formulas->measured_height, r.structure_height());
   EXPECT_DOUBLE_EQ(r.formulas->goda_F_measured, m.goda.F);
   EXPECT_DOUBLE_EQ(r.formulas->takahashi_F_measured, m.takahashi.pressure.F);
