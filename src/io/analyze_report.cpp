@@ -192,7 +192,7 @@ void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
     if (2 * a.samples < in_window) continue;  // finite values in less than half the window: a dry gauge
     names.push_back(h.name);
     xs.push_back(h.x);
-    zs.push_back(std::polar(a.amplitude, -a.phase));
+    zs.push_back(a.complex_amplitude());
     harmonic_var += 0.5 * a.amplitude * a.amplitude;
     total_var += a.variance;
   }
@@ -201,7 +201,7 @@ void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
     std::vector<std::complex<double>> zh;
     for (const std::string& name : names) {
       const Harmonic a = fit_harmonic(t, g[name], omega, from, to);
-      zh.push_back(std::polar(a.amplitude, -a.phase));
+      zh.push_back(a.complex_amplitude());
     }
     const std::optional<IncidentReflected> s = separate_incident_reflected(xs, zh, k);
     return s ? s->incident : kNaN;

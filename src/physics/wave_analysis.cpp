@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace wavesph {
@@ -81,7 +82,7 @@ std::optional<IncidentReflected> separate_incident_reflected(std::span<const dou
     s += e * e;
   }
   const double det = n * n - std::norm(s);
-  const double min_ratio = std::pow(std::sin(0.1 * std::acos(-1.0)), 2);
+  const double min_ratio = std::pow(std::sin(0.1 * std::numbers::pi), 2);
   if (x.size() < 2 || !(det > min_ratio * n * n)) return std::nullopt;
   const C a_i = (n * p - s * q) / det;
   const C a_r = (n * q - std::conj(s) * p) / det;

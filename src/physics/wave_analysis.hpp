@@ -27,6 +27,8 @@ struct Harmonic {
   double amplitude = 0, phase = 0, mean = 0;
   double variance = 0;     // [m²]
   std::size_t samples = 0;
+  // Z = A e^{−iφ}, so that η ≈ c + Re[Z e^{iωt}] (the input of separate_incident_reflected).
+  std::complex<double> complex_amplitude() const { return std::polar(amplitude, -phase); }
 };
 Harmonic fit_harmonic(std::span<const double> t, std::span<const double> eta, double omega, double t_from,
                       double t_to);

@@ -63,7 +63,7 @@ TEST(WaveAnalysis, SeparationRecoversIncidentAndReflectedWaves) {
                0.006 * std::cos(2 * w * t - 2 * k * x + 0.3);
       }, 40, 0.002);
       const Harmonic h = fit_harmonic(s.t, s.eta, w, 10.0, 40.0);
-      z.push_back(std::polar(h.amplitude, -h.phase));
+      z.push_back(h.complex_amplitude());
     }
     const auto r = separate_incident_reflected(xs, z, k);
     ASSERT_TRUE(r.has_value());
