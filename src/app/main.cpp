@@ -1,4 +1,6 @@
 // The `wavesph` command line: parses, calls the library, maps failures to one line and an exit status.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -84,7 +86,10 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
              p.c0 * p.c0 * p.rho0 / 7.0);
   fmt::print("scheme          {} kernel, {} viscosity, {} integrator, CFL {:g}{}{}\n", p.kernel, p.viscosity,
              p.integrator, p.cfl, p.xsph ? ", XSPH" : "",
-             p.kernel_correction ? ", kernel gradient correction" : "");
+             !p.kernel_correction ? ""
+             : std::isfinite(p.kernel_correction_x_min)
+                 ? fmt::format(", kernel gradient correction for x ≥ {:g} m", p.kernel_correction_x_min)
+                 : ", kernel gradient correction");
   fmt::print("Shepard filter  {}\n", p.shepard.period > 0 ? fmt::format("every {} steps", p.shepard.period) : "off");
   fmt::print("diffusion       {}\n",
              p.density_diffusion > 0 ? fmt::format("density (δ-SPH), δ = {:g}, form {}", p.density_diffusion,
@@ -98,8 +103,11 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   // at H/6 3.1·10⁶, the dam break 3.5·10⁶); the run prints its own rate and ETA.
   constexpr double kRatePerThread = 1.6e6;  // [particle-steps/s per thread]
   // The kernel gradient correction's own pass costs about 1.5 times the time per step (the same
-  // measurement: the dam break 3.5·10⁶ without, 2.2·10⁶ with it).
-  const double rate = kRatePerThread / (p.kernel_correction ? 1.5 : 1.0);
+  // measurement: the dam break 3.5·10⁶ without, 2.2·10⁶ with it), in proportion to the particles it covers.
+  const auto& xs = sc.particles.x;
+  const auto in_region = [&](double x) { return x >= p.kernel_correction_x_min; };
+  const auto n_corrected = p.kernel_correction ? std::count_if(xs.begin(), xs.end(), in_region) : 0;
+  const double rate = kRatePerThread / (1.0 + 0.5 * static_cast<double>(n_corrected) / static_cast<double>(xs.size()));
   const int threads = resolve_threads(0);
   fmt::print("wall time       about {} on {} threads (at ~{:.2g} particle-steps/s per thread)\n",
              Progress::format_duration(steps * (sc.n_fluid + sc.n_wall) / (rate * threads)), threads, rate);

@@ -76,6 +76,10 @@ void read_numerics(TomlSection sec, Case& c) {
   p.xsph_eps = sec.real("xsph_epsilon", 0.5);
   sec.check(p.xsph_eps >= 0 && p.xsph_eps <= 1, "xsph_epsilon", "must be in [0, 1]");
   p.kernel_correction = sec.flag("kernel_gradient_correction", false);
+  if (auto v = sec.optional_real("kernel_gradient_correction_x_min")) {
+    sec.check(p.kernel_correction, "kernel_gradient_correction_x_min", "needs kernel_gradient_correction = true");
+    p.kernel_correction_x_min = *v;
+  }
   p.density_diffusion = sec.real("density_diffusion", 0.0);
   sec.check(p.density_diffusion >= 0 && p.density_diffusion <= 1, "density_diffusion",
             "must be in [0, 1] (δ of the density diffusion term; 0 = off, 0.1 is usual)");

@@ -27,6 +27,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string_view>
 #include <vector>
 
@@ -40,9 +41,11 @@ class KernelCorrection {
   static constexpr std::string_view kName = "kernel_gradient_correction";
   static constexpr double kSurfaceLambda = 0.75;  // λ(A_a) at or below which a is near a free surface [-]
 
-  // c_a of every particle (1 for wall particles), from the current positions and densities.
+  // c_a of every particle (1 for wall particles and for fluid particles at x < x_min), from the current
+  // positions and densities.
   template <class Kernel>
-  void compute(const Particles& s, const CellIndex& cells, const Kernel& kernel) {
+  void compute(const Particles& s, const CellIndex& cells, const Kernel& kernel,
+               double x_min = -std::numeric_limits<double>::infinity()) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
     const double four_h2 = 4.0 * kernel.h() * kernel.h();
     constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
@@ -50,7 +53,7 @@ class KernelCorrection {
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       c_[i] = 1.0;
-      if (s.kind[i] != kFluid) continue;
+      if (s.kind[i] != kFluid || s.x[i] < x_min) continue;
       double a_xx = 0, a_xz = 0, a_zz = 0;
       const double x_i = s.x[i], z_i = s.z[i];
       cells.for_each_candidate(i, [&](std::uint32_t j) {

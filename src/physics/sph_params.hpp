@@ -41,6 +41,7 @@ struct SphParams {
   bool xsph = false;
   double xsph_eps = 0.5;    // [-]
   bool kernel_correction = false;  // kernel gradient correction of the pressure term (kernel_correction.hpp)
+  double kernel_correction_x_min = -std::numeric_limits<double>::infinity();  // corrected only for x ≥ this [m]
   ShepardParams shepard;
   double density_diffusion = 0;  // δ of the density diffusion term (density_diffusion.hpp) [-]; 0 = off
   bool density_diffusion_renormalised = false;  // its "antuono" form (renormalised gradients)

@@ -122,7 +122,7 @@ class WcsphForces {
   template <bool kDiffusion>
   ForceResult evaluate_pass(Particles& s, const CellIndex& cells) const {
     update_pressure(s);
-    if constexpr (kKgc) correction_.compute(s, cells, kernel_);
+    if constexpr (kKgc) correction_.compute(s, cells, kernel_, prm_.kernel_correction_x_min);
     if constexpr (kDiffusion) diffusion_.compute(s, cells, kernel_, eos_);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
     const double h = prm_.h, four_h2 = 4.0 * h * h, eta2 = prm_.eta2(), g = prm_.g;

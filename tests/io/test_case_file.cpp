@@ -179,6 +179,12 @@ TEST(CaseFile, OverridesFromTheCommandLine) {
   expect_refused(error_of(kGood, {"numerics.speed=2"}), "numerics.speed", "unknown key");
   expect_refused(error_of(kGood, {"numerics.kernel=gauss"}), "numerics.kernel", "unknown value");
   expect_refused(error_of(kGood, {"cfl"}), "--set cfl", "section.key=value");
+  // The kernel correction restricted to a region needs the correction.
+  const Case kgc = parse_case(kGood, "good.toml", {"numerics.kernel_gradient_correction=true",
+                                                    "numerics.kernel_gradient_correction_x_min=0.2"});
+  EXPECT_DOUBLE_EQ(kgc.sph.kernel_correction_x_min, 0.2);
+  expect_refused(error_of(kGood, {"numerics.kernel_gradient_correction_x_min=0.2"}),
+                 "numerics.kernel_gradient_correction_x_min", "needs kernel_gradient_correction = true");
   // An entry of an array of tables, counted from 0 as the errors name it.
   const Case moved = parse_case(kGood, "good.toml", {"geometry.wall[0].points=[[0.0, 0.6], [0.0, 0.0], [0.7, 0.0], [0.7, 0.6]]"});
   EXPECT_DOUBLE_EQ(moved.walls[0].points[2][0], 0.7);

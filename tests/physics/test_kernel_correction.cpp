@@ -76,6 +76,31 @@ TEST(KernelCorrection, MatchesBruteForce) {
   EXPECT_GT(plain, 50);
 }
 
+// Restricted to x ≥ x_min (`kernel_gradient_correction_x_min`): the particles before it keep the plain
+// gradient (c = 1), those from it on have exactly the c of the correction everywhere.
+TEST(KernelCorrection, RegionLeavesThePlainGradientBeforeXMin) {
+  Particles s = jittered_block(30, 25, 0.2, 5);
+  CellIndex ci;
+  ci.sort(s, wcsph_grid(-0.03, -0.03, 0.34, 0.29, kH));
+  const QuadraticKernel w(kH);
+  KernelCorrection everywhere, region;
+  everywhere.compute(s, ci, w);
+  constexpr double kXMin = 0.155;
+  region.compute(s, ci, w, kXMin);
+  int before = 0, after_corrected = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid) && s.x[i] < kXMin) {
+      ASSERT_EQ(region.c(i), 1.0) << i;
+      before += everywhere.c(i) != 1.0;
+    } else {
+      ASSERT_EQ(region.c(i), everywhere.c(i)) << i;
+      after_corrected += everywhere.c(i) != 1.0;
+    }
+  }
+  EXPECT_GT(before, 200);  // the region did switch corrected particles back to the plain gradient
+  EXPECT_GT(after_corrected, 200);
+}
+
 // Hydrostatic density on a square lattice, P = ρ0 g (d − z): the pressure force −(1/ρ)∂P/∂z = g ρ0/ρ
 // is exact in the interior with the correction; the plain gradient overshoots by its moment
 // −Σ V_b z_ab² F_ab = 1.0203.
