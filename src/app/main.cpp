@@ -1,5 +1,4 @@
 // The `wavesph` command line: parses, calls the library, maps failures to one line and an exit status.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +13,7 @@
 
 #include "app/demo_case.hpp"
 #include "core/error.hpp"
+#include "core/particles.hpp"
 #include "io/analyze_report.hpp"
 #include "io/case_file.hpp"
 #include "io/formulas_report.hpp"
@@ -103,11 +103,13 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   // at H/6 3.1·10⁶, the dam break 3.5·10⁶); the run prints its own rate and ETA.
   constexpr double kRatePerThread = 1.6e6;  // [particle-steps/s per thread]
   // The kernel gradient correction's own pass costs about 1.5 times the time per step (the same
-  // measurement: the dam break 3.5·10⁶ without, 2.2·10⁶ with it), in proportion to the particles it covers.
-  const auto& xs = sc.particles.x;
-  const auto in_region = [&](double x) { return x >= p.kernel_correction_x_min; };
-  const auto n_corrected = p.kernel_correction ? std::count_if(xs.begin(), xs.end(), in_region) : 0;
-  const double rate = kRatePerThread / (1.0 + 0.5 * static_cast<double>(n_corrected) / static_cast<double>(xs.size()));
+  // measurement: the dam break 3.5·10⁶ without, 2.2·10⁶ with it), in proportion to the fluid it covers.
+  std::size_t n_corrected = 0;
+  for (std::size_t i = 0; p.kernel_correction && i < sc.particles.size(); ++i) {
+    n_corrected += sc.particles.kind[i] == static_cast<std::uint8_t>(Kind::kFluid) &&
+                   sc.particles.x[i] >= p.kernel_correction_x_min;
+  }
+  const double rate = kRatePerThread / (1.0 + 0.5 * static_cast<double>(n_corrected) / sc.particles.size());
   const int threads = resolve_threads(0);
   fmt::print("wall time       about {} on {} threads (at ~{:.2g} particle-steps/s per thread)\n",
              Progress::format_duration(steps * (sc.n_fluid + sc.n_wall) / (rate * threads)), threads, rate);

@@ -22,6 +22,9 @@
 // moment of the fluid's arrangement (with the fluid alone counted, c_a ≈ 1.6 next to the bed and the
 // still tank's pressure 2h above it swings between −1 % and −9 % of ρgd). Near a free surface (smallest eigenvalue λ of A_a ≤ 0.75, the
 // threshold of Marrone et al. 2010, JCP 229) the support is truncated and c_a = 1 (plain gradient).
+// A case may restrict the correction to x ≥ x_min (`kernel_gradient_correction_x_min`): before it c_a = 1, so
+// there a hydrostatic pressure settles 2–4 % steeper; the pair factor stays symmetric, so the conservation
+// laws hold across the edge.
 #pragma once
 
 #include <cmath>
