@@ -13,13 +13,13 @@
 
 #include "app/demo_case.hpp"
 #include "core/error.hpp"
-#include "core/particles.hpp"
 #include "io/analyze_report.hpp"
 #include "io/case_file.hpp"
 #include "io/formulas_report.hpp"
 #include "io/geometry.hpp"
 #include "io/progress.hpp"
 #include "io/run.hpp"
+#include "physics/kernel_correction.hpp"
 
 namespace wavesph {
 namespace {
@@ -106,8 +106,7 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   // measurement: the dam break 3.5·10⁶ without, 2.2·10⁶ with it), in proportion to the fluid it covers.
   std::size_t n_corrected = 0;
   for (std::size_t i = 0; p.kernel_correction && i < sc.particles.size(); ++i) {
-    n_corrected += sc.particles.kind[i] == static_cast<std::uint8_t>(Kind::kFluid) &&
-                   sc.particles.x[i] >= p.kernel_correction_x_min;
+    n_corrected += KernelCorrection::corrects(sc.particles, i, p.kernel_correction_x_min);
   }
   const double rate = kRatePerThread / (1.0 + 0.5 * static_cast<double>(n_corrected) / sc.particles.size());
   const int threads = resolve_threads(0);

@@ -44,19 +44,22 @@ class KernelCorrection {
   static constexpr std::string_view kName = "kernel_gradient_correction";
   static constexpr double kSurfaceLambda = 0.75;  // λ(A_a) at or below which a is near a free surface [-]
 
-  // c_a of every particle (1 for wall particles and for fluid particles at x < x_min), from the current
-  // positions and densities.
+  // Whether particle i is corrected when the correction starts at x_min: fluid at x ≥ x_min.
+  static bool corrects(const Particles& s, std::size_t i, double x_min) {
+    return s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid) && s.x[i] >= x_min;
+  }
+
+  // c_a of every particle (1 where `corrects` is false), from the current positions and densities.
   template <class Kernel>
   void compute(const Particles& s, const CellIndex& cells, const Kernel& kernel,
                double x_min = -std::numeric_limits<double>::infinity()) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
     const double four_h2 = 4.0 * kernel.h() * kernel.h();
-    constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
     c_.resize(s.size());
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       c_[i] = 1.0;
-      if (s.kind[i] != kFluid || s.x[i] < x_min) continue;
+      if (!corrects(s, static_cast<std::size_t>(i), x_min)) continue;
       double a_xx = 0, a_xz = 0, a_zz = 0;
       const double x_i = s.x[i], z_i = s.z[i];
       cells.for_each_candidate(i, [&](std::uint32_t j) {
