@@ -856,7 +856,8 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
   for (const RunAnalysis* r : sorted) {
     csv += fmt::format("{},{}", csv_text(r->name), csv_text(r->dir));
     for (double v : {r->depth, r->height, r->period, r->structure_height()}) csv += fmt::format(",{}", v);
-    csv += "," + r->structure_height_method();
+    csv += ",";
+    csv += r->structure_height_method();
     for (double v : {static_cast<double>(counted_waves(*r)), r->cv.f1.mean, r->cv.f1.std, r->cv.f1.max,
                      r->cv.f1.min, static_cast<double>(r->cv.f2.count), r->cv.f2.mean, r->cv.f2.std, r->cv.f2.max,
                      r->cv.f2.min, overtopping_per_wave(*r), goda_F(*r), takahashi_F(*r), goda_F_measured(*r),
