@@ -6,6 +6,7 @@ add_executable(wavesph_unit_tests
   core/test_cell_index.cpp
   core/test_radix_sort.cpp
   core/test_neighbour_loop.cpp
+  core/test_integrators.cpp
   physics/test_kernels.cpp
   physics/test_linear_waves.cpp
   physics/test_piston.cpp
@@ -18,6 +19,9 @@ add_executable(wavesph_unit_tests
   physics/test_kernel_correction.cpp
   physics/test_density_diffusion.cpp
   physics/test_caisson_force.cpp
+  physics/test_wcsph_forces.cpp
+  physics/test_eos.cpp
+  physics/test_sps.cpp
   io/test_case_file.cpp
   io/test_checkpoint.cpp
   io/test_formulas_report.cpp

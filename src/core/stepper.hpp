@@ -32,6 +32,9 @@ class Stepper {
   // Advances the particles by one step of at most dt_max and updates the clock. Throws
   // NumericalFailure when the state goes bad (NaN, a particle through a wall).
   virtual void step(Clock& clock, double dt_max) = 0;
+  // One force evaluation of the current state without advancing it: the rates of every particle (the
+  // slow twin's test and diagnostics). Returns the time step it proposes [s]; throws as step() does.
+  virtual double evaluate_rates() = 0;
   virtual Particles& particles() = 0;
   virtual const Particles& particles() const = 0;
   // The compiled policies, e.g. "quadratic / laminar_sps / predictor_corrector".

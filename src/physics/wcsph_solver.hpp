@@ -67,6 +67,8 @@ class WcsphSolver final : public Stepper {
   }
   const WcsphForces<Kernel, Viscosity, kXsph, kKgc>& forces() const { return forces_; }
 
+  double evaluate_rates() override { return evaluate(Clock{}).dt; }
+
   void step(Clock& clock, double dt_max) override {
     clock.n_lost += std::exchange(pending_.n_lost, 0);
     clock.n_overtopped += std::exchange(pending_.n_overtopped, 0);

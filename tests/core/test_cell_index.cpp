@@ -136,5 +136,23 @@ TEST(CellIndex, ParticlesAboveTheTopAreLostAndOthersEscape) {
   EXPECT_EQ(r.escaped_x, -0.5);
 }
 
+TEST(CellIndexSink, FluidBeyondTheSinkIsRemovedAndItsVolumeCounted) {
+  CellGrid g = CellGrid::covering(0.0, 0.0, 1.0, 1.0, 0.1);
+  g.x_sink = 0.7;
+  Particles s;
+  s.push(Kind::kFluid, 0.5, 0.5, 2.0, 1000);   // kept
+  s.push(Kind::kFluid, 0.75, 0.5, 2.0, 1000);  // sunk: 0.002 m²
+  s.push(Kind::kWall, 0.8, 0.5, 2.0, 1000);    // walls stay
+  s.push(Kind::kFluid, 0.9, 0.2, 3.0, 1000);   // sunk: 0.003 m²
+  CellIndex ci;
+  const SortResult r = ci.sort(s, g);
+  EXPECT_EQ(r.n_sunk, 2u);
+  EXPECT_EQ(r.n_lost, 0u);
+  EXPECT_EQ(r.escaped, -1);
+  EXPECT_NEAR(r.sunk_volume, 0.005, 1e-15);
+  ASSERT_EQ(s.size(), 2u);
+  for (std::size_t i = 0; i < s.size(); ++i) EXPECT_TRUE(s.kind[i] != 0 || s.x[i] < 0.7);
+}
+
 }  // namespace
 }  // namespace wavesph

@@ -7,10 +7,7 @@
 #include <vector>
 
 #include "core/cell_index.hpp"
-#include "physics/kernels.hpp"
 #include "physics/solver_registry.hpp"
-#include "physics/viscosity.hpp"
-#include "physics/wcsph_forces.hpp"
 
 namespace wavesph {
 namespace {
@@ -82,83 +79,6 @@ TEST(NeighbourLoop, ListsAreTheCellCandidatesWithinACellSideOrNotFluidInCellOrde
     longest = std::max(longest, list.size());
   }
   EXPECT_GT(longest, 100u);  // the clump's lists outgrew the initial stride (48 slots)
-}
-
-// The whole force evaluation against a brute-force twin of continuity and the pressure term.
-TEST(NeighbourLoop, ForceSumsMatchBruteForce) {
-  Particles s = random_fluid(1200, 9);
-  SphParams prm;
-  prm.dx = kH / 1.3;
-  prm.h = kH;
-  prm.c0 = 20;
-  prm.depth = 0.3;
-  prm.g = 0;
-  LaminarViscosity visc{1e-6, prm.eta2()};
-  WcsphForces<QuadraticKernel, LaminarViscosity, false> forces(prm, visc);
-  CellIndex ci;
-  ci.sort(s, wcsph_grid(0.0, 0.0, 0.3, 0.3, kH));
-  forces.evaluate(s, ci);
-  const QuadraticKernel w(kH);
-  const TaitEos eos(prm.rho0, prm.c0);
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    double drho = 0, ax = 0, az = 0, scale = 0;
-    for (std::size_t j = 0; j < s.size(); ++j) {
-      const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j], r2 = dx * dx + dz * dz;
-      if (j == i || r2 >= 4 * kH * kH) continue;
-      const double f = w.f(std::sqrt(r2));
-      const double dvx = s.vx[i] - s.vx[j], dvz = s.vz[i] - s.vz[j];
-      drho += s.m[j] * f * (dvx * dx + dvz * dz);
-      const double c = eos.pressure(s.rho[i]) / (s.rho[i] * s.rho[i]) + eos.pressure(s.rho[j]) / (s.rho[j] * s.rho[j]);
-      const double lam = visc.coefficient(s.m[j], f, r2, s.rho[i], s.rho[j]);
-      ax += -s.m[j] * c * f * dx + lam * dvx;
-      az += -s.m[j] * c * f * dz + lam * dvz;
-      scale += std::abs(s.m[j] * c * f) * std::sqrt(r2);
-    }
-    ASSERT_NEAR(s.drho[i], drho, 1e-12 * (std::abs(drho) + 1)) << i;
-    ASSERT_NEAR(s.ax[i], ax, 1e-12 * scale) << i;
-    ASSERT_NEAR(s.az[i], az, 1e-12 * scale) << i;
-  }
-}
-
-}  // namespace
-}  // namespace wavesph
-
-namespace wavesph {
-namespace {
-
-// Shepard filter: a uniform density is kept exactly; noise is smoothed inside the region only.
-TEST(ShepardFilter, KeepsUniformDensitySmoothsNoiseInsideTheRegionOnly) {
-  SphParams prm;
-  prm.dx = 0.01;
-  prm.h = 0.013;
-  prm.c0 = 20;
-  prm.depth = 0.3;
-  prm.shepard.x_min = 0.15;  // filter only the right half
-  WcsphForces<QuadraticKernel, LaminarViscosity, false> forces(prm, LaminarViscosity{1e-6, prm.eta2()});
-  Particles s;
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> noise(-3.0, 3.0);
-  for (int i = 1; i < 30; ++i) {
-    for (int j = 1; j < 30; ++j) s.push(Kind::kFluid, i * 0.01, j * 0.01, 1000.0 * 1e-4, 1000.0);
-  }
-  CellIndex ci;
-  ci.sort(s, wcsph_grid(0.0, 0.0, 0.3, 0.3, prm.h));
-  std::vector<double> buf;
-  forces.shepard(s, ci, buf);
-  for (double r : s.rho) ASSERT_NEAR(r, 1000.0, 1e-9);
-  for (double& r : s.rho) r += noise(rng);
-  const std::vector<double> before = s.rho;
-  forces.shepard(s, ci, buf);
-  double var_before = 0, var_after = 0;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.x[i] < 0.15) {
-      ASSERT_EQ(s.rho[i], before[i]);  // outside the region: untouched
-    } else if (s.x[i] > 0.2 && s.x[i] < 0.26 && s.z[i] > 0.05 && s.z[i] < 0.25) {
-      var_before += (before[i] - 1000) * (before[i] - 1000);
-      var_after += (s.rho[i] - 1000) * (s.rho[i] - 1000);
-    }
-  }
-  EXPECT_LT(var_after, 0.5 * var_before);  // interior noise smoothed
 }
 
 }  // namespace
