@@ -75,13 +75,7 @@ void BM_ForceEvaluation(benchmark::State& state) {
   prm.h = kH;
   prm.c0 = 28;
   prm.depth = n * kDx;
-  Visc visc;
-  if constexpr (Visc::kLaminar) {
-    visc.nu0 = 1e-6;
-    visc.eta2 = prm.eta2();
-  }
-  if constexpr (Visc::kNeedsSps) visc.delta = kDx / 1.41421356237;
-  WcsphForces<QuadraticKernel, Visc, false, kKgc> f(prm, visc);
+  WcsphForces<QuadraticKernel, Visc, false, kKgc> f(prm, Visc::from(prm));
   CellIndex ci;
   ci.sort(s, wcsph_grid(0, 0, (n + 2) * kDx, (n + 2) * kDx, kH));
   for (auto _ : state) benchmark::DoNotOptimize(f.evaluate(s, ci));

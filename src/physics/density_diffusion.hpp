@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "core/cell_index.hpp"
+#include "core/pair_loop.hpp"
 #include "core/particles.hpp"
 #include "physics/eos.hpp"
 
@@ -81,20 +82,19 @@ class DensityDiffusion {
       grad_x_[i] = grad_z_[i] = 0.0;
       if (s.kind[i] != kFluid) continue;
       double m_xx = 0, m_xz = 0, m_zz = 0, g_x = 0, g_z = 0;  // L_a⁻¹ and the raw gradient sum
-      const double x_i = s.x[i], z_i = s.z[i], rho_i = rho_dyn_[i];
-      cells.for_each_candidate(i, [&](std::uint32_t j) {
-        if (s.kind[j] != kFluid || j == static_cast<std::uint32_t>(i)) return;
-        const double dx = x_i - s.x[j], dz = z_i - s.z[j];
-        const double r2 = dx * dx + dz * dz;
-        if (r2 >= four_h2) return;
-        const double vf = s.vol[j] * kernel.f(std::sqrt(r2));  // V_b F_ab, ∇_a W_ab = F_ab r_ab
-        m_xx -= vf * dx * dx;  // r_ba ⊗ ∇_a W_ab = −F r_ab ⊗ r_ab
-        m_xz -= vf * dx * dz;
-        m_zz -= vf * dz * dz;
-        const double d = (rho_dyn_[j] - rho_i) * vf;
-        g_x += d * dx;
-        g_z += d * dz;
-      });
+      const double rho_i = rho_dyn_[i];
+      for_each_pair(
+          s, cells, static_cast<std::size_t>(i), four_h2,
+          [&](const Pair& q) {
+            const double vf = s.vol[q.j] * kernel.f(std::sqrt(q.r2));  // V_b F_ab, ∇_a W_ab = F_ab r_ab
+            m_xx -= vf * q.dx * q.dx;  // r_ba ⊗ ∇_a W_ab = −F r_ab ⊗ r_ab
+            m_xz -= vf * q.dx * q.dz;
+            m_zz -= vf * q.dz * q.dz;
+            const double d = (rho_dyn_[q.j] - rho_i) * vf;
+            g_x += d * q.dx;
+            g_z += d * q.dz;
+          },
+          kNoWallTerm);
       const double det = m_xx * m_zz - m_xz * m_xz;
       if (det <= kMinDet) continue;
       grad_x_[i] = (m_zz * g_x - m_xz * g_z) / det;

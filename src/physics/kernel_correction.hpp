@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "core/cell_index.hpp"
+#include "core/pair_loop.hpp"
 #include "core/particles.hpp"
 
 namespace wavesph {
@@ -61,16 +62,14 @@ class KernelCorrection {
       c_[i] = 1.0;
       if (!corrects(s, static_cast<std::size_t>(i), x_min)) continue;
       double a_xx = 0, a_xz = 0, a_zz = 0;
-      const double x_i = s.x[i], z_i = s.z[i];
-      cells.for_each_candidate(i, [&](std::uint32_t j) {
-        if (j == static_cast<std::uint32_t>(i)) return;
-        const double dx = x_i - s.x[j], dz = z_i - s.z[j];
-        const double r2 = dx * dx + dz * dz;
-        if (r2 >= four_h2) return;
-        const double vf = -s.m[j] / s.rho[j] * kernel.f(std::sqrt(r2));
-        a_xx += vf * dx * dx;
-        a_xz += vf * dx * dz;
-        a_zz += vf * dz * dz;
+      auto add_moment = [&](const Pair& q) {
+        const double vf = -s.m[q.j] / s.rho[q.j] * kernel.f(std::sqrt(q.r2));
+        a_xx += vf * q.dx * q.dx;
+        a_xz += vf * q.dx * q.dz;
+        a_zz += vf * q.dz * q.dz;
+      };
+      for_each_pair(s, cells, static_cast<std::size_t>(i), four_h2, add_moment, [&](const Pair& q) {
+        if (q.r2 < four_h2) add_moment(q);
       });
       const double half_tr = 0.5 * (a_xx + a_zz), half_diff = 0.5 * (a_xx - a_zz);
       const double lambda = half_tr - std::sqrt(half_diff * half_diff + a_xz * a_xz);

@@ -12,8 +12,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <string_view>
 
+#include "core/pair_loop.hpp"
+#include "core/particles.hpp"
 #include "physics/kernels.hpp"
+#include "physics/pair_record.hpp"
+#include "physics/sph_params.hpp"
+#include "physics/viscosity.hpp"
 
 namespace wavesph {
 
@@ -42,15 +49,31 @@ inline double pressure_depth_factor(double eps_z, double on, double p_a, double 
   return std::max(eps_z, on * std::min(1.0, kSurfaceDepthFactor + p_a * inv_rho_g_d));
 }
 
+// The repulsive wall as a policy of the force evaluation: its constants, built once from the parameters,
+// and its pair term. A wall of another kind is a type with the same `from` and `add_pair`.
 struct RepulsiveWall {
+  static constexpr std::string_view kName = "repulsive";
   double two_h = 0;        // 2h [m]
   double a_over_c2 = 0;    // A/c_a² = 0.01/(β² h) [1/m]
   double inv_c0 = 0;       // 1/c0 [s/m]
   double inv_2gd = 0;      // 1/(2 g d) [s²/m²]
   double inv_rho_g_d = 0;  // 1/(ρ0 g d) [1/Pa]
+  LaminarViscosity viscosity;  // fluid–wall viscosity ν_wall (DESIGN.md §2, "An optional wall viscosity")
   // The singularity of R at ψ → 0 is cut at q = kQMin; a fluid particle never comes that close in a
   // healthy run (the force there is already 30 times its value at q = 1/2).
   static constexpr double kQMin = 1e-3;
+
+  static RepulsiveWall from(const SphParams& p) {
+    const double beta = p.sound_coef / 10.0;
+    RepulsiveWall w;
+    w.two_h = 2.0 * p.h;
+    w.a_over_c2 = 0.01 / (beta * beta * p.h);
+    w.inv_c0 = 1.0 / p.c0;
+    w.inv_2gd = 1.0 / (2.0 * std::abs(p.g) * p.depth);
+    w.inv_rho_g_d = 1.0 / (p.rho0 * std::abs(p.g) * p.depth);
+    w.viscosity = {p.wall_nu, p.eta2()};
+    return w;
+  }
 
   // Magnitude of f along n [m/s²] for normal distance psi > 0 and tangential offset xi.
   double magnitude(double psi, double xi, double db, double c_a, double eps_z, double u_perp,
@@ -63,6 +86,37 @@ struct RepulsiveWall {
     const double p = 0.5 * (1.0 + std::cos(kPi * abs_xi / db));
     const double eps_u = u_perp < 0.0 ? std::min(1.0, -40.0 * u_perp * inv_c0) : 0.0;
     return r * p * (eps_z + vk2 * inv_2gd + eps_u);
+  }
+
+  // Wall particle q.j on fluid particle a: the push f (and the caisson's share of it when track_caisson),
+  // the wall viscosity within 2h, both on the fluid side of the wall only; behind the wall, inside the
+  // footprint of one wall particle (more than half a spacing behind it, less than 2h), a is flagged as
+  // leaked.
+  template <class Kernel>
+  void add_pair(const FluidSelf& a, const Pair& q, const Particles& s, const Kernel& kernel, bool track_caisson,
+                PairSums& sums) const {
+    const std::uint32_t j = q.j;
+    const double nx = s.nx[j], nz = s.nz[j];
+    const double psi = q.dx * nx + q.dz * nz;
+    const double xi = q.dx * nz - q.dz * nx;  // along t = (n_z, −n_x)
+    const double db = s.wall_db[j];
+    if (psi > 0.0) {
+      const double dvx = a.vx - s.vx[j], dvz = a.vz - s.vz[j];
+      const double vk2 = s.vx[j] * s.vx[j] + s.vz[j] * s.vz[j];
+      const double eps_z = pressure_depth_factor(s.wall_eps_z[j], s.wall_eps_p[j], a.p, inv_rho_g_d);
+      const double f = magnitude(psi, xi, db, a.c, eps_z, dvx * nx + dvz * nz, vk2);
+      sums.ax += f * nx;
+      sums.az += f * nz;
+      if (track_caisson && s.kind[j] == static_cast<std::uint8_t>(Kind::kCaisson)) sums.ax_caisson += f * nx;
+      if (viscosity.nu0 > 0.0 && q.r2 < two_h * two_h) {
+        // Laminar in form; a wall particle has mass ρ0·dx² and density ρ0.
+        const double lam = viscosity.coefficient(s.m[j], kernel.f(std::sqrt(q.r2)), q.r2, a.rho, s.rho[j]);
+        sums.ax += lam * dvx;
+        sums.az += lam * dvz;
+      }
+    } else if (psi < -0.5 * db && psi > -two_h && std::abs(xi) < 0.5 * db) {
+      sums.leak = true;
+    }
   }
 };
 

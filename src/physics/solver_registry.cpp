@@ -2,9 +2,10 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
-#include "physics/kernels.hpp"
-#include "physics/viscosity.hpp"
+#include <fmt/format.h>
+
 #include "physics/wcsph_solver.hpp"
 
 namespace wavesph {
@@ -19,41 +20,27 @@ struct Parts {
   std::optional<Piston> piston;
 };
 
-template <class Kernel, class Viscosity, bool kXsph>
-std::unique_ptr<Stepper> with_kgc(Parts&& a, const Viscosity& v) {
-  if (a.prm.kernel_correction) {
-    return std::make_unique<WcsphSolver<Kernel, Viscosity, kXsph, true>>(std::move(a.particles), a.prm, v, a.grid,
-                                                                         std::move(a.piston));
-  }
-  return std::make_unique<WcsphSolver<Kernel, Viscosity, kXsph, false>>(std::move(a.particles), a.prm, v, a.grid,
-                                                                        std::move(a.piston));
+// make(std::type_identity<T>{}) for the type T of the list whose kName is `name`.
+template <class... T, class Make>
+std::unique_ptr<Stepper> by_name(TypeList<T...>, std::string_view name, std::string_view what, Make&& make) {
+  std::unique_ptr<Stepper> out;
+  ((name == T::kName && (out = make(std::type_identity<T>{}), true)) || ...);
+  if (!out) throw std::invalid_argument(fmt::format("unknown {} '{}'", what, name));
+  return out;
+}
+
+template <class Kernel, class Viscosity, bool kXsph, bool kKgc>
+std::unique_ptr<Stepper> solver(Parts& a) {
+  return std::make_unique<WcsphSolver<Kernel, Viscosity, kXsph, kKgc>>(
+      std::move(a.particles), a.prm, Viscosity::from(a.prm), a.grid, std::move(a.piston));
 }
 
 template <class Kernel, class Viscosity>
-std::unique_ptr<Stepper> with_xsph(Parts&& a, const Viscosity& v) {
-  if (a.prm.xsph) return with_kgc<Kernel, Viscosity, true>(std::move(a), v);
-  return with_kgc<Kernel, Viscosity, false>(std::move(a), v);
-}
-
-template <class Kernel>
-std::unique_ptr<Stepper> with_viscosity(Parts&& p) {
-  const SphParams& prm = p.prm;
-  if (prm.viscosity == ArtificialViscosity::kName) {
-    return with_xsph<Kernel>(std::move(p), ArtificialViscosity{prm.alpha, prm.h, prm.eta2()});
+std::unique_ptr<Stepper> with_flags(Parts& a) {
+  if (a.prm.xsph) {
+    return a.prm.kernel_correction ? solver<Kernel, Viscosity, true, true>(a) : solver<Kernel, Viscosity, true, false>(a);
   }
-  if (prm.viscosity == LaminarViscosity::kName) {
-    return with_xsph<Kernel>(std::move(p), LaminarViscosity{prm.nu0, prm.eta2()});
-  }
-  if (prm.viscosity == LaminarSpsViscosity::kName) {
-    LaminarSpsViscosity v;
-    v.nu0 = prm.nu0;
-    v.eta2 = prm.eta2();
-    v.cs = prm.sps_cs;
-    v.ci = prm.sps_ci;
-    v.delta = std::sqrt(2.0) * prm.dx / 2.0;  // Δ = √(dx² + dz²)/2 with dz = dx
-    return with_xsph<Kernel>(std::move(p), v);
-  }
-  throw std::invalid_argument("unknown viscosity model '" + prm.viscosity + "'");
+  return a.prm.kernel_correction ? solver<Kernel, Viscosity, false, true>(a) : solver<Kernel, Viscosity, false, false>(a);
 }
 
 }  // namespace
@@ -65,10 +52,11 @@ std::unique_ptr<Stepper> make_wcsph_solver(Particles particles, const SphParams&
   }
   Parts p{std::move(particles), prm, grid, std::nullopt};
   if (piston) p.piston.emplace(*piston);
-  if (prm.kernel == QuadraticKernel::kName) return with_viscosity<QuadraticKernel>(std::move(p));
-  if (prm.kernel == CubicSplineKernel::kName) return with_viscosity<CubicSplineKernel>(std::move(p));
-  if (prm.kernel == WendlandC2Kernel::kName) return with_viscosity<WendlandC2Kernel>(std::move(p));
-  throw std::invalid_argument("unknown kernel '" + prm.kernel + "'");
+  return by_name(Kernels{}, prm.kernel, "kernel", [&](auto kernel) {
+    return by_name(Viscosities{}, prm.viscosity, "viscosity model", [&](auto viscosity) {
+      return with_flags<typename decltype(kernel)::type, typename decltype(viscosity)::type>(p);
+    });
+  });
 }
 
 CellGrid wcsph_grid(double x_lo, double z_lo, double x_hi, double z_hi, double h) {

@@ -1,6 +1,7 @@
 // The one place where case-file names become C++ types (STYLE.md "Options compiled in").
 #pragma once
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string_view>
@@ -8,13 +9,26 @@
 
 #include "core/cell_index.hpp"
 #include "core/stepper.hpp"
+#include "physics/kernels.hpp"
 #include "physics/piston.hpp"
 #include "physics/sph_params.hpp"
+#include "physics/viscosity.hpp"
 
 namespace wavesph {
 
-inline constexpr std::string_view kKernelNames[] = {"quadratic", "cubic_spline", "wendland_c2"};
-inline constexpr std::string_view kViscosityNames[] = {"artificial", "laminar", "laminar_sps"};
+// The compiled choices: a new kernel or viscosity model is one type added to its list.
+template <class... T>
+struct TypeList {};
+using Kernels = TypeList<QuadraticKernel, CubicSplineKernel, WendlandC2Kernel>;
+using Viscosities = TypeList<ArtificialViscosity, LaminarViscosity, LaminarSpsViscosity>;
+
+// The case-file names of a list's types (their kName), in list order.
+template <class... T>
+constexpr std::array<std::string_view, sizeof...(T)> names_of(TypeList<T...>) {
+  return {T::kName...};
+}
+inline constexpr auto kKernelNames = names_of(Kernels{});
+inline constexpr auto kViscosityNames = names_of(Viscosities{});
 inline constexpr std::string_view kIntegratorNames[] = {"predictor_corrector", "verlet"};
 
 // Builds the stepper for prm.kernel × prm.viscosity × prm.xsph × prm.kernel_correction, with the wavemaker

@@ -1,28 +1,48 @@
-// Viscosity models of the momentum equation (DESIGN.md §2). Each is a value type with its parameters,
-// chosen at compile time; the flags say which terms the pair loop compiles in.
+// Viscosity models of the momentum equation (DESIGN.md §2). Each is a value type holding its parameters,
+// chosen at compile time, that owns its pair term; the force evaluation (wcsph_forces.hpp) calls, for
+// each fluid particle a and each fluid neighbour b,
+//   pi_ab(a, pair, s)            if the model has it: a term along ∇_a W_ab, added to P_a/ρ_a² + P_b/ρ_b²;
+//   add_pair(a, pair, s, v, sums) if the model has it: its acceleration of a, after the pressure term;
+// around them begin(s, i) makes the model's per-particle sums v and finish(s, a, v) stores what they
+// give. A new model is one struct here (kName, from(), its terms) and one line in solver_registry.cpp.
 //
 // artificial (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, eq. 4.2):
 //   Π_ab = −α c̄_ab μ_ab / ρ̄_ab  when v_ab·r_ab < 0, else 0,   μ_ab = h v_ab·r_ab / (|r_ab|² + η²)
 // laminar (Morris, Fox & Zhu 1997, eq. 8; Lo & Shao 2002, eq. 10):
 //   (dv_a/dt)_visc = Σ_b m_b · 4ν0 (r_ab·∇_a W_ab) / ((ρ_a + ρ_b)(|r_ab|² + η²)) · v_ab
 // laminar + SPS (Gotoh, Shibahara & Sakai 2001; Dalrymple & Rogers 2006, eqs. 8–10): the laminar term plus
-//   Σ_b m_b (τ_a/ρ_a² + τ_b/ρ_b²)·∇_a W_ab, with τ from sps.hpp.
-// η² = 0.01 h². The pair loop gives both terms inv_rr = 1/((ρ_a + ρ_b)(|r_ab|² + η²)), one division per pair
-// for the viscosity and the time step's μ_ab.
+//   Σ_b m_b (τ_a/ρ_a² + τ_b/ρ_b²)·∇_a W_ab, with τ from sps.hpp, lagged one stage: the stress read is the
+//   previous evaluation's, the one computed from this evaluation's velocity gradient is read by the next.
+// η² = 0.01 h². The pair record gives every term inv_rr = 1/((ρ_a + ρ_b)(|r_ab|² + η²)), one division per
+// pair for the viscosity and the time step's μ_ab.
 #pragma once
 
+#include <cmath>
+#include <cstddef>
 #include <string_view>
+
+#include "core/particles.hpp"
+#include "physics/pair_record.hpp"
+#include "physics/sph_params.hpp"
+#include "physics/sps.hpp"
 
 namespace wavesph {
 
+// A model without per-particle sums.
+struct NoViscositySums {};
+
 struct ArtificialViscosity {
   static constexpr std::string_view kName = "artificial";
-  static constexpr bool kArtificial = true;
-  static constexpr bool kLaminar = false;
   static constexpr bool kNeedsSps = false;
   double alpha = 0.01;  // [-]
   double h = 0;         // [m]
   double eta2 = 0;      // [m^2]
+
+  static ArtificialViscosity from(const SphParams& p) { return {p.alpha, p.h, p.eta2()}; }
+
+  using Sums = NoViscositySums;
+  Sums begin(const Particles&, std::size_t) const { return {}; }
+  void finish(Particles&, const FluidSelf&, const Sums&) const {}
 
   // Π_ab [m^5/(kg s^2)], added to P_a/ρ_a² + P_b/ρ_b².
   double pi_ab(double vdotr, double r2, double c_a, double c_b, double rho_a, double rho_b) const {
@@ -33,15 +53,22 @@ struct ArtificialViscosity {
     if (vdotr >= 0.0) return 0.0;
     return -alpha * (c_a + c_b) * h * vdotr * inv_rr;
   }
+  double pi_ab(const FluidSelf& a, const FluidPair& q, const Particles& s) const {
+    return pi_ab(q.vdotr, a.c, s.c[q.j], q.inv_rr);
+  }
 };
 
 struct LaminarViscosity {
   static constexpr std::string_view kName = "laminar";
-  static constexpr bool kArtificial = false;
-  static constexpr bool kLaminar = true;
   static constexpr bool kNeedsSps = false;
   double nu0 = 1e-6;  // kinematic viscosity [m^2/s]
   double eta2 = 0;    // [m^2]
+
+  static LaminarViscosity from(const SphParams& p) { return {p.nu0, p.eta2()}; }
+
+  using Sums = NoViscositySums;
+  Sums begin(const Particles&, std::size_t) const { return {}; }
+  void finish(Particles&, const FluidSelf&, const Sums&) const {}
 
   // Coefficient of v_ab in the laminar term; f_ab = (dW/dr)/r so r_ab·∇_a W_ab = f_ab·r².
   double coefficient(double m_b, double f_ab, double r2, double rho_a, double rho_b) const {
@@ -51,6 +78,12 @@ struct LaminarViscosity {
   double coefficient(double m_b, double f_ab, double r2, double inv_rr) const {
     return m_b * 4.0 * nu0 * f_ab * r2 * inv_rr;
   }
+  template <class Sums>
+  void add_pair(const FluidSelf&, const FluidPair& q, const Particles&, Sums&, PairSums& sums) const {
+    const double lam = coefficient(q.m_j, q.f, q.r2, q.inv_rr);
+    sums.ax += lam * q.dvx;
+    sums.az += lam * q.dvz;
+  }
 };
 
 struct LaminarSpsViscosity : LaminarViscosity {
@@ -59,6 +92,58 @@ struct LaminarSpsViscosity : LaminarViscosity {
   double cs = 0.12;     // Smagorinsky constant C_s [-]
   double ci = 0.0066;   // C_I [-]
   double delta = 0;     // filter width Δ = √(dx² + dz²)/2 [m]
+
+  static LaminarSpsViscosity from(const SphParams& p) {
+    LaminarSpsViscosity v;
+    v.nu0 = p.nu0;
+    v.eta2 = p.eta2();
+    v.cs = p.sps_cs;
+    v.ci = p.sps_ci;
+    v.delta = std::sqrt(2.0) * p.dx / 2.0;  // Δ = √(dx² + dz²)/2 with dz = dx
+    return v;
+  }
+
+  // The lagged stress of a over ρ_a², and the velocity gradient Σ_b V_b (v_b − v_a) ⊗ ∇_a W_ab.
+  struct Sums {
+    double txx_i, txz_i, tzz_i;          // τ_a/ρ_a² [m^5/(kg s^2)]
+    double gxx = 0, gxz = 0, gzx = 0, gzz = 0;  // ∂v_x/∂x, ∂v_x/∂z, ∂v_z/∂x, ∂v_z/∂z [1/s]
+  };
+  Sums begin(const Particles& s, std::size_t i) const {
+    const double inv = s.inv_rho2[i];
+    return {s.tau_xx[i] * inv, s.tau_xz[i] * inv, s.tau_zz[i] * inv};
+  }
+  void add_pair(const FluidSelf& a, const FluidPair& q, const Particles& s, Sums& v, PairSums& sums) const {
+    LaminarViscosity::add_pair(a, q, s, v, sums);
+    const std::uint32_t j = q.j;
+    const double vol_f = s.vol[j] * q.f;  // (m_b/ρ_b) ∇W = vol_f·r_ab
+    v.gxx -= vol_f * q.dvx * q.dx;
+    v.gxz -= vol_f * q.dvx * q.dz;
+    v.gzx -= vol_f * q.dvz * q.dx;
+    v.gzz -= vol_f * q.dvz * q.dz;
+    const double inv = s.inv_rho2[j];
+    const double sxx = v.txx_i + s.tau_xx[j] * inv;
+    const double sxz = v.txz_i + s.tau_xz[j] * inv;
+    const double szz = v.tzz_i + s.tau_zz[j] * inv;
+    sums.ax += q.m_j * q.f * (sxx * q.dx + sxz * q.dz);
+    sums.az += q.m_j * q.f * (sxz * q.dx + szz * q.dz);
+  }
+  // The stress of this evaluation, where the next one reads it (Particles::tau_new_*, swapped in after the
+  // pass).
+  void finish(Particles& s, const FluidSelf& a, const Sums& v) const {
+    const SpsStress t = sps_stress(v.gxx, v.gxz, v.gzx, v.gzz, a.rho, cs, ci, delta);
+    s.tau_new_xx[a.i] = t.xx;
+    s.tau_new_xz[a.i] = t.xz;
+    s.tau_new_zz[a.i] = t.zz;
+  }
 };
+
+// Whether model V has a term along ∇_a W_ab (pi_ab) or an acceleration of its own (add_pair).
+template <class V>
+concept HasPressureTerm = requires(const V v, const FluidSelf& a, const FluidPair& q, const Particles& s) {
+  v.pi_ab(a, q, s);
+};
+template <class V>
+concept HasPairTerm = requires(const V v, const FluidSelf& a, const FluidPair& q, const Particles& s,
+                               typename V::Sums& sums, PairSums& out) { v.add_pair(a, q, s, sums, out); };
 
 }  // namespace wavesph

@@ -9,10 +9,12 @@
 //                          [+ laminar] [+ SPS] + Σ_k f_ak (repulsive walls) + g
 //   XSPH         dr_a/dt = v_a + ε Σ_b m_b v_ba W_ab / ρ̄_ab                       (Monaghan 1989)
 //   time step    Δt = CFL·min(min_a √(h/|f_a|), min_a h/(c0 + max_b |μ_ab|))      (Monaghan & Kos 1999)
-// Sums over b run over fluid neighbours only; wall particles act only through the repulsive force.
-// What the case does not name is not compiled in (Kernel, Viscosity, kXsph and kKgc are policies). The
-// density diffusion is chosen once per evaluation: the pair loop is compiled with and without it (as a
-// fifth policy it would double the registry's 36 solvers for one term of continuity).
+// Sums over b run over fluid neighbours only; wall particles act only through the wall's own term.
+// The pairs come from the one traversal (core/pair_loop.hpp); each fluid pair is set up once as a
+// FluidPair (pair_record.hpp) and handed to the terms: continuity and pressure here, the viscosity's terms
+// in its model (viscosity.hpp), the wall's in the wall type (repulsive_wall.hpp).
+// What the case does not name is not compiled in (Kernel, Viscosity, kXsph, kKgc and Wall are policies).
+// The density diffusion is chosen once per evaluation: the pair loop is compiled with and without it.
 #pragma once
 
 #include <algorithm>
@@ -24,8 +26,10 @@
 #include "core/cell_index.hpp"
 #include "core/particles.hpp"
 #include "physics/density_diffusion.hpp"
+#include "core/pair_loop.hpp"
 #include "physics/eos.hpp"
 #include "physics/kernel_correction.hpp"
+#include "physics/pair_record.hpp"
 #include "physics/repulsive_wall.hpp"
 #include "physics/sph_params.hpp"
 #include "physics/sps.hpp"
@@ -38,24 +42,17 @@ struct ForceResult {
   std::int64_t leaked = -1;  // index of a fluid particle found behind a wall, or -1
 };
 
-template <class Kernel, class Viscosity, bool kXsph, bool kKgc = false>
+template <class Kernel, class Viscosity, bool kXsph, bool kKgc = false, class Wall = RepulsiveWall>
 class WcsphForces {
  public:
   WcsphForces(const SphParams& prm, const Viscosity& visc)
       : kernel_(prm.h),
         visc_(visc),
-        wall_visc_{prm.wall_nu, prm.eta2()},
+        wall_(Wall::from(prm)),
         eos_(prm.rho0, prm.c0),
         prm_(prm),
         diffusion_(prm.density_diffusion, prm.h, prm.c0, prm.eta2(), prm.rho0, prm.g, prm.z_swl,
-                   prm.density_diffusion_renormalised) {
-    const double beta = prm.sound_coef / 10.0;
-    wall_.two_h = 2.0 * prm.h;
-    wall_.a_over_c2 = 0.01 / (beta * beta * prm.h);
-    wall_.inv_c0 = 1.0 / prm.c0;
-    wall_.inv_2gd = 1.0 / (2.0 * std::abs(prm.g) * prm.depth);
-    wall_.inv_rho_g_d = 1.0 / (prm.rho0 * std::abs(prm.g) * prm.depth);
-  }
+                   prm.density_diffusion_renormalised) {}
 
   // Records, per fluid particle, the caisson's share of the repulsion (Particles::ax_caisson).
   void track_caisson(bool on) { track_caisson_ = on; }
@@ -103,16 +100,14 @@ class WcsphForces {
       rho_new[i] = s.rho[i];
       if (s.kind[i] != kFluid || !region.contains(s.x[i], s.z[i])) continue;
       double num = 0, den = 0;
-      const double x_i = s.x[i], z_i = s.z[i];
-      cells.for_each_candidate(i, [&](std::uint32_t j) {
-        if (s.kind[j] != kFluid) return;
-        const double dx = x_i - s.x[j], dz = z_i - s.z[j];
-        const double r2 = dx * dx + dz * dz;
-        if (r2 >= four_h2) return;
-        const double w = s.m[j] * kernel_.w(std::sqrt(r2));
-        num += w;
-        den += w / s.rho[j];
-      });
+      for_each_pair<WithSelf::kYes>(
+          s, cells, i, four_h2,
+          [&](const Pair& q) {
+            const double w = s.m[q.j] * kernel_.w(std::sqrt(q.r2));
+            num += w;
+            den += w / s.rho[q.j];
+          },
+          kNoWallTerm);
       rho_new[i] = num / den;
     }
     s.rho.swap(rho_new);
@@ -125,9 +120,8 @@ class WcsphForces {
     if constexpr (kKgc) correction_.compute(s, cells, kernel_, prm_.kernel_correction_x_min);
     if constexpr (kDiffusion) diffusion_.compute(s, cells, kernel_, eos_);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-    const double h = prm_.h, four_h2 = 4.0 * h * h, eta2 = prm_.eta2(), g = prm_.g;
+    const double h = prm_.h, four_h2 = 4.0 * h * h;
     constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
-    constexpr std::uint8_t kCaisson = static_cast<std::uint8_t>(Kind::kCaisson);
     double dt_f = std::numeric_limits<double>::infinity();
     double dt_cv = std::numeric_limits<double>::infinity();
     std::int64_t leaked = std::numeric_limits<std::int64_t>::max();
@@ -138,117 +132,27 @@ class WcsphForces {
         if constexpr (Viscosity::kNeedsSps) s.tau_new_xx[i] = s.tau_new_xz[i] = s.tau_new_zz[i] = 0.0;
         continue;
       }
-      const double x_i = s.x[i], z_i = s.z[i], vx_i = s.vx[i], vz_i = s.vz[i];
-      const double rho_i = s.rho[i], c_i = s.c[i], p_i = s.p[i];
-      const double pr_i = s.p_rho2[i];
-      double ax = 0, az = g, drho = 0, mu_max = 0;
-      double uxs = 0, uzs = 0;                     // XSPH sums
-      double gxx = 0, gxz = 0, gzx = 0, gzz = 0;   // velocity gradient (SPS)
-      double txx_i = 0, txz_i = 0, tzz_i = 0;
-      if constexpr (Viscosity::kNeedsSps) {
-        const double inv = s.inv_rho2[i];
-        txx_i = s.tau_xx[i] * inv;
-        txz_i = s.tau_xz[i] * inv;
-        tzz_i = s.tau_zz[i] * inv;
-      }
-      double ax_caisson = 0;  // the part of the repulsion that the caisson exerts
-      bool leak = false;
+      const FluidSelf a = FluidSelf::of(s, static_cast<std::size_t>(i));
+      PairSums sums;
+      sums.az = prm_.g;
+      typename Viscosity::Sums v = visc_.begin(s, a.i);
+      for_each_pair(
+          s, cells, a.i, four_h2, [&](const Pair& q) { add_fluid_pair<kDiffusion>(a, q, s, v, sums); },
+          [&](const Pair& q) { wall_.add_pair(a, q, s, kernel_, track_caisson_, sums); });
 
-      cells.for_each_candidate(i, [&](std::uint32_t j) {
-        const double dx = x_i - s.x[j], dz = z_i - s.z[j];
-        const double r2 = dx * dx + dz * dz;
-        if (s.kind[j] != kFluid) {
-          // Repulsive wall particle j.
-          const double nx = s.nx[j], nz = s.nz[j];
-          const double psi = dx * nx + dz * nz;
-          const double xi = dx * nz - dz * nx;  // along t = (n_z, −n_x)
-          const double db = s.wall_db[j];
-          if (psi > 0.0) {
-            const double dvx = vx_i - s.vx[j], dvz = vz_i - s.vz[j];
-            const double vk2 = s.vx[j] * s.vx[j] + s.vz[j] * s.vz[j];
-            const double eps_z = pressure_depth_factor(s.wall_eps_z[j], s.wall_eps_p[j], p_i, wall_.inv_rho_g_d);
-            const double f = wall_.magnitude(psi, xi, db, c_i, eps_z, dvx * nx + dvz * nz, vk2);
-            ax += f * nx;
-            az += f * nz;
-            if (track_caisson_ && s.kind[j] == kCaisson) ax_caisson += f * nx;
-            if (wall_visc_.nu0 > 0.0 && r2 < four_h2) {
-              // Laminar-type wall viscosity; a wall particle has mass ρ0·dx² and density ρ0.
-              const double lam = wall_visc_.coefficient(s.m[j], kernel_.f(std::sqrt(r2)), r2, rho_i, s.rho[j]);
-              ax += lam * dvx;
-              az += lam * dvz;
-            }
-          } else if (psi < -0.5 * db && psi > -2.0 * h && std::abs(xi) < 0.5 * db) {
-            leak = true;  // behind the wall, inside the footprint of one wall particle
-          }
-          return;
-        }
-        if (r2 >= four_h2 || j == static_cast<std::uint32_t>(i)) return;
-        const double dvx = vx_i - s.vx[j], dvz = vz_i - s.vz[j];
-        const double r = std::sqrt(r2);
-        const double f = kernel_.f(r);  // ∇_a W_ab = f·r_ab
-        const double m_j = s.m[j], rho_j = s.rho[j];
-        const double vdotr = dvx * dx + dvz * dz;
-        const double inv_rr = 1.0 / ((rho_i + rho_j) * (r2 + eta2));  // the pair's one division
-        double coef = pr_i + s.p_rho2[j];
-        if constexpr (kKgc) {
-          // Continuity and the pressure term with the corrected gradient ∇̃_a W_ab = f_c·r_ab, the viscous
-          // terms with the plain one (kernel_correction.hpp).
-          const double f_c = f * correction_.factor(i, j);
-          drho += m_j * f_c * vdotr;
-          ax -= m_j * coef * f_c * dx;
-          az -= m_j * coef * f_c * dz;
-          coef = 0.0;
-        } else {
-          drho += m_j * f * vdotr;
-        }
-        if constexpr (kDiffusion) drho += diffusion_.pair(i, j, dx, dz, f, r2, s.vol[j]);
-        if constexpr (Viscosity::kArtificial) coef += visc_.pi_ab(vdotr, c_i, s.c[j], inv_rr);
-        ax -= m_j * coef * f * dx;
-        az -= m_j * coef * f * dz;
-        if constexpr (Viscosity::kLaminar) {
-          const double lam = visc_.coefficient(m_j, f, r2, inv_rr);
-          ax += lam * dvx;
-          az += lam * dvz;
-        }
-        if constexpr (Viscosity::kNeedsSps) {
-          const double vol_f = s.vol[j] * f;  // (m_b/ρ_b) ∇W = vol_f·r_ab
-          gxx -= vol_f * dvx * dx;
-          gxz -= vol_f * dvx * dz;
-          gzx -= vol_f * dvz * dx;
-          gzz -= vol_f * dvz * dz;
-          const double inv = s.inv_rho2[j];
-          const double sxx = txx_i + s.tau_xx[j] * inv;
-          const double sxz = txz_i + s.tau_xz[j] * inv;
-          const double szz = tzz_i + s.tau_zz[j] * inv;
-          ax += m_j * f * (sxx * dx + sxz * dz);
-          az += m_j * f * (sxz * dx + szz * dz);
-        }
-        if constexpr (kXsph) {
-          const double w = m_j * kernel_.w(r) * 2.0 / (rho_i + rho_j);
-          uxs -= w * dvx;
-          uzs -= w * dvz;
-        }
-        mu_max = std::max(mu_max, std::abs(h * vdotr * (rho_i + rho_j) * inv_rr));  // h v·r/(r² + η²)
-      });
-
-      s.ax[i] = ax;
-      s.az[i] = az;
-      s.drho[i] = drho;
-      if (track_caisson_) s.ax_caisson[i] = ax_caisson;
+      s.ax[i] = sums.ax;
+      s.az[i] = sums.az;
+      s.drho[i] = sums.drho;
+      if (track_caisson_) s.ax_caisson[i] = sums.ax_caisson;
       if constexpr (kXsph) {
-        s.ux[i] = vx_i + prm_.xsph_eps * uxs;
-        s.uz[i] = vz_i + prm_.xsph_eps * uzs;
+        s.ux[i] = a.vx + prm_.xsph_eps * sums.uxs;
+        s.uz[i] = a.vz + prm_.xsph_eps * sums.uzs;
       }
-      if constexpr (Viscosity::kNeedsSps) {
-        const SpsStress t = sps_stress(gxx, gxz, gzx, gzz, rho_i, visc_.cs, visc_.ci, visc_.delta);
-        s.tau_new_xx[i] = t.xx;
-        s.tau_new_xz[i] = t.xz;
-        s.tau_new_zz[i] = t.zz;
-      }
-      const double fa = std::sqrt(ax * ax + az * az);
+      visc_.finish(s, a, v);
+      const double fa = std::sqrt(sums.ax * sums.ax + sums.az * sums.az);
       if (fa > 0.0) dt_f = std::min(dt_f, std::sqrt(h / fa));
-      dt_cv = std::min(dt_cv, h / (prm_.c0 + mu_max));
-      if (leak) leaked = std::min<std::int64_t>(leaked, i);
+      dt_cv = std::min(dt_cv, h / (prm_.c0 + sums.mu_max));
+      if (sums.leak) leaked = std::min<std::int64_t>(leaked, i);
     }
     if constexpr (Viscosity::kNeedsSps) {
       s.tau_xx.swap(s.tau_new_xx);
@@ -261,11 +165,55 @@ class WcsphForces {
     return res;
   }
 
+  // The terms of one fluid pair (a, b): the pair set up once, then continuity, the pressure term (with the
+  // viscosity's part along ∇W), the viscosity's own term, XSPH and the time step's μ_ab.
+  template <bool kDiffusion, class ViscositySums>
+  void add_fluid_pair(const FluidSelf& a, const Pair& q, const Particles& s, ViscositySums& v,
+                      PairSums& sums) const {
+    const std::uint32_t j = q.j;
+    FluidPair p;
+    p.j = j;
+    p.dx = q.dx;
+    p.dz = q.dz;
+    p.r2 = q.r2;
+    p.dvx = a.vx - s.vx[j];
+    p.dvz = a.vz - s.vz[j];
+    p.r = std::sqrt(q.r2);
+    p.f = kernel_.f(p.r);  // ∇_a W_ab = f·r_ab
+    p.m_j = s.m[j];
+    p.rho_j = s.rho[j];
+    p.vdotr = p.dvx * q.dx + p.dvz * q.dz;
+    p.inv_rr = 1.0 / ((a.rho + p.rho_j) * (q.r2 + prm_.eta2()));  // the pair's one division
+    double coef = a.p_rho2 + s.p_rho2[j];
+    if constexpr (kKgc) {
+      // Continuity and the pressure term with the corrected gradient ∇̃_a W_ab = f_c·r_ab, the viscous
+      // terms with the plain one (kernel_correction.hpp).
+      const double f_c = p.f * correction_.factor(a.i, j);
+      sums.drho += p.m_j * f_c * p.vdotr;
+      sums.ax -= p.m_j * coef * f_c * q.dx;
+      sums.az -= p.m_j * coef * f_c * q.dz;
+      coef = 0.0;
+    } else {
+      sums.drho += p.m_j * p.f * p.vdotr;
+    }
+    if constexpr (kDiffusion) sums.drho += diffusion_.pair(a.i, j, q.dx, q.dz, p.f, q.r2, s.vol[j]);
+    if constexpr (HasPressureTerm<Viscosity>) coef += visc_.pi_ab(a, p, s);
+    sums.ax -= p.m_j * coef * p.f * q.dx;
+    sums.az -= p.m_j * coef * p.f * q.dz;
+    if constexpr (HasPairTerm<Viscosity>) visc_.add_pair(a, p, s, v, sums);
+    if constexpr (kXsph) {
+      const double w = p.m_j * kernel_.w(p.r) * 2.0 / (a.rho + p.rho_j);
+      sums.uxs -= w * p.dvx;
+      sums.uzs -= w * p.dvz;
+    }
+    // h v·r/(r² + η²)
+    sums.mu_max = std::max(sums.mu_max, std::abs(prm_.h * p.vdotr * (a.rho + p.rho_j) * p.inv_rr));
+  }
+
   Kernel kernel_;
   Viscosity visc_;
-  LaminarViscosity wall_visc_;  // fluid–wall viscosity ν_wall (DESIGN.md §2, "An optional wall viscosity")
+  Wall wall_;
   TaitEos eos_;
-  RepulsiveWall wall_;
   SphParams prm_;
   bool track_caisson_ = false;
   // c_a of the current evaluation, filled at its start (scratch: it holds no state).

@@ -1,0 +1,54 @@
+// The one pair traversal: every pass over a particle's neighbours (the force evaluation, the kernel
+// correction's moments, the density diffusion's gradient, the Shepard filter) goes through
+// `for_each_pair`, which sets each pair up once (r_ij, |r_ij|², fluid or wall, the cut-off, the particle
+// itself) and hands it to the pass's terms. A pass's terms are the two functors; the traversal is here.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/cell_index.hpp"
+#include "core/particles.hpp"
+
+namespace wavesph {
+
+// One neighbour j of particle i, seen from i: r_ij = r_i − r_j.
+struct Pair {
+  std::uint32_t j;
+  double dx, dz;  // r_ij [m]
+  double r2;      // |r_ij|² [m²]
+};
+
+// Whether a pass sums over the particle itself (the Shepard filter's Σ_b m_b W_ab does).
+enum class WithSelf : bool { kNo = false, kYes = true };
+
+// Calls on_fluid(pair) for each fluid neighbour j of particle i with |r_ij|² < four_h2 (i itself only
+// with kWithSelf), and on_wall(pair) for each wall particle among i's candidates at any distance (a
+// repulsive wall acts through its normal distance; a pass that wants a cut-off tests pair.r2 itself), in
+// the order of i's neighbour list, so that every pass sums in the same order. Each functor is called from
+// one place: with two call sites of the candidate loop GCC stops inlining the pair terms
+// (notes/performance.md).
+template <WithSelf kWithSelf = WithSelf::kNo, class OnFluid, class OnWall>
+inline void for_each_pair(const Particles& s, const CellIndex& cells, std::size_t i, double four_h2,
+                          OnFluid&& on_fluid, OnWall&& on_wall) {
+  constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
+  const double x_i = s.x[i], z_i = s.z[i];
+  cells.for_each_candidate(i, [&](std::uint32_t j) {
+    const double dx = x_i - s.x[j], dz = z_i - s.z[j];
+    const double r2 = dx * dx + dz * dz;
+    if (s.kind[j] != kFluid) {
+      on_wall(Pair{j, dx, dz, r2});
+      return;
+    }
+    if (r2 >= four_h2) return;
+    if constexpr (kWithSelf == WithSelf::kNo) {
+      if (j == static_cast<std::uint32_t>(i)) return;
+    }
+    on_fluid(Pair{j, dx, dz, r2});
+  });
+}
+
+// A pass that does not sum over wall particles.
+inline constexpr auto kNoWallTerm = [](const Pair&) {};
+
+}  // namespace wavesph

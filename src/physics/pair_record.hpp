@@ -1,0 +1,53 @@
+// What the terms of the force evaluation read and write for one fluid particle a and one neighbour b
+// (wcsph_forces.hpp assembles them; viscosity.hpp and repulsive_wall.hpp add their own). Notation of
+// DESIGN.md §2: r_ab = r_a − r_b, v_ab = v_a − v_b, ∇_a W_ab = F_ab r_ab.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/pair_loop.hpp"
+#include "core/particles.hpp"
+
+namespace wavesph {
+
+// Fluid particle a, read once before its pairs.
+struct FluidSelf {
+  std::size_t i;
+  double x, z;    // [m]
+  double vx, vz;  // [m/s]
+  double rho;     // [kg/m³]
+  double c;       // sound speed [m/s]
+  double p;       // pressure [Pa]
+  double p_rho2;  // P/ρ² [m^5/(kg s^2)]
+
+  static FluidSelf of(const Particles& s, std::size_t i) {
+    return {i, s.x[i], s.z[i], s.vx[i], s.vz[i], s.rho[i], s.c[i], s.p[i], s.p_rho2[i]};
+  }
+};
+
+// A fluid pair (a, b) within 2h, set up once for all its terms.
+struct FluidPair {
+  std::uint32_t j;  // b
+  double dx, dz;    // r_ab [m]
+  double r2;        // |r_ab|² [m²]
+  double r;         // |r_ab| [m]
+  double f;         // F_ab = (dW/dr)/r [1/m^4]
+  double dvx, dvz;  // v_ab [m/s]
+  double vdotr;     // v_ab·r_ab [m²/s]
+  double m_j;       // m_b [kg]
+  double rho_j;     // ρ_b [kg/m³]
+  double inv_rr;    // 1/((ρ_a + ρ_b)(|r_ab|² + η²)): the pair's one division [m³/kg/m²]
+};
+
+// Particle a's sums over its pairs.
+struct PairSums {
+  double ax = 0, az = 0;    // acceleration [m/s²]
+  double drho = 0;          // density rate [kg/m³/s]
+  double mu_max = 0;        // max_b |h v_ab·r_ab/(|r_ab|² + η²)| [m/s], for the time step
+  double uxs = 0, uzs = 0;  // XSPH sums Σ_b m_b v_ba W_ab/ρ̄_ab [m/s]
+  double ax_caisson = 0;    // the part of ax that the caisson's wall particles exert [m/s²]
+  bool leak = false;        // a is behind a wall
+};
+
+}  // namespace wavesph
