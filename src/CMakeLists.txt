@@ -16,6 +16,7 @@ add_library(wavesph_physics
   physics/piston.cpp
   physics/caisson_force.cpp
   physics/wave_analysis.cpp
+  physics/fluid_state.cpp
   physics/solver_registry.cpp)
 target_link_libraries(wavesph_physics PUBLIC wavesph_core Eigen3::Eigen fmt::fmt)
 

@@ -28,6 +28,7 @@
 #include "physics/density_diffusion.hpp"
 #include "core/pair_loop.hpp"
 #include "physics/eos.hpp"
+#include "physics/fluid_state.hpp"
 #include "physics/kernel_correction.hpp"
 #include "physics/pair_record.hpp"
 #include "physics/repulsive_wall.hpp"
@@ -61,62 +62,16 @@ class WcsphForces {
   const TaitEos& eos() const { return eos_; }
   const DensityDiffusion& diffusion() const { return diffusion_; }
 
-  // Pressure and sound speed of every fluid particle from the equation of state, and the per-particle
-  // factors of the pair sums (P/ρ², 1/ρ², m/ρ).
-  void update_pressure(Particles& s) const {
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid)) {
-        const double rho = s.rho[i];
-        s.p[i] = eos_.pressure(rho);
-        s.c[i] = eos_.sound_speed(rho);
-        s.inv_rho2[i] = 1.0 / (rho * rho);
-        s.p_rho2[i] = s.p[i] * s.inv_rho2[i];
-        s.vol[i] = s.m[i] / rho;
-      } else {
-        s.p[i] = s.p_rho2[i] = s.inv_rho2[i] = s.vol[i] = 0.0;
-        s.c[i] = eos_.c0();
-      }
-    }
-  }
-
   // Rates ax, az, drho (and ux, uz; tau_new_* with SPS) of every fluid particle.
   ForceResult evaluate(Particles& s, const CellIndex& cells) const {
     if (diffusion_.on()) return evaluate_pass<true>(s, cells);
     return evaluate_pass<false>(s, cells);
   }
 
-  // Shepard filter (Colagrossi & Landrini 2003; DESIGN.md §2) on the fluid particles inside the region:
-  //   ρ_a ← Σ_b m_b W_ab / Σ_b (m_b/ρ_b) W_ab, the sums over fluid particles including a itself.
-  void shepard(Particles& s, const CellIndex& cells, std::vector<double>& rho_new) const {
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-    const double four_h2 = 4.0 * prm_.h * prm_.h;
-    const ShepardParams& region = prm_.shepard;
-    rho_new.resize(s.size());
-    constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
-#pragma omp parallel for schedule(dynamic, 256)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      rho_new[i] = s.rho[i];
-      if (s.kind[i] != kFluid || !region.contains(s.x[i], s.z[i])) continue;
-      double num = 0, den = 0;
-      for_each_pair<WithSelf::kYes>(
-          s, cells, i, four_h2,
-          [&](const Pair& q) {
-            const double w = s.m[q.j] * kernel_.w(std::sqrt(q.r2));
-            num += w;
-            den += w / s.rho[q.j];
-          },
-          kNoWallTerm);
-      rho_new[i] = num / den;
-    }
-    s.rho.swap(rho_new);
-  }
-
  private:
   template <bool kDiffusion>
   ForceResult evaluate_pass(Particles& s, const CellIndex& cells) const {
-    update_pressure(s);
+    update_pressure(s, eos_);
     if constexpr (kKgc) correction_.compute(s, cells, kernel_, prm_.kernel_correction_x_min);
     if constexpr (kDiffusion) diffusion_.compute(s, cells, kernel_, eos_);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());

@@ -19,6 +19,7 @@
 #include "core/stepper.hpp"
 #include "physics/free_surface.hpp"
 #include "physics/piston.hpp"
+#include "physics/shepard_filter.hpp"
 #include "physics/wcsph_forces.hpp"
 
 namespace wavesph {
@@ -75,7 +76,7 @@ class WcsphSolver final : public Stepper {
     clock.overtopped_volume += std::exchange(pending_.overtopped_volume, 0.0);
     sort(clock);
     if (prm_.shepard.period > 0 && clock.step > 0 && clock.step % prm_.shepard.period == 0) {
-      forces_.shepard(s_, cells_, rho_buf_);
+      shepard_filter(s_, cells_, forces_.kernel(), prm_.shepard, rho_buf_);
     }
     if (piston_) start_piston(clock);
     const ForceResult first = evaluate(clock);
