@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -30,6 +31,7 @@ std::uint32_t CellIndex::cell_row(double fz) const {
 }
 
 SortResult CellIndex::sort(Particles& s, const CellGrid& grid) {
+  const auto t0 = std::chrono::steady_clock::now();
   grid_ = grid;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
   constexpr std::uint32_t kLostKey = 0xffffffffu;  // above every Morton key of 16-bit cells
@@ -100,7 +102,9 @@ SortResult CellIndex::sort(Particles& s, const CellGrid& grid) {
     if (i == 0 || cell_[i - 1] != c) begin_[c] = static_cast<std::uint32_t>(i);
     end_[c] = static_cast<std::uint32_t>(i + 1);
   }
+  r.sort_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   build_lists(s);
+  r.list_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - r.sort_seconds;
   return r;
 }
 

@@ -39,6 +39,7 @@ struct SortResult {
                                     // through a side or the bottom, or -1
   double escaped_x = 0, escaped_z = 0;
   std::uint32_t escaped_id = 0;
+  double sort_seconds = 0, list_seconds = 0;  // wall-clock time of the sort and of the lists [s]
 };
 
 class CellIndex {

@@ -9,6 +9,7 @@ void run_time_loop(Stepper& stepper, Clock& clock, double t_end, StepObserver& o
   const double tol = 1e-12 * std::max(1.0, t_end);
   while (t_end - clock.t > tol) {
     stepper.step(clock, t_end - clock.t);
+    PhaseTimer output(stepper.times.output);
     observer.after_step(clock);
     if (observer.stop_requested()) break;
   }

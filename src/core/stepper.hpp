@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/clock.hpp"
+#include "core/phase_times.hpp"
 #include "core/particles.hpp"
 
 namespace wavesph {
@@ -45,6 +46,9 @@ class Stepper {
   virtual const Piston* piston() const { return nullptr; }
   // Solver state beyond the particles and the clock (the wavemaker's), for checkpoints.
   virtual void visit_state(StateVisitor&) {}
+
+  // The wall-clock time of this stepper's steps so far, by phase (step() and run_time_loop add to it).
+  PhaseTimes times;
 };
 
 // Hooks the loop calls after every step; the I/O side implements them.

@@ -384,6 +384,7 @@ RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, Log& lo
     throw;
   }
   sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sum.phases = stepper.times;
   obs.output(clock, true);
   obs.finish();
   sum.checkpoint = obs.last_checkpoint();

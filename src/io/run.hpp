@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/clock.hpp"
+#include "core/phase_times.hpp"
 #include "io/case_file.hpp"
 
 namespace wavesph {
@@ -34,6 +35,7 @@ struct RunSummary {
   int stop_signal = 0;                   // the SIGINT/SIGTERM that stopped the run early, or 0
   bool stop_file = false;                // stopped early by a file DIR/stop (removed)
   std::string checkpoint;                // the last checkpoint written
+  PhaseTimes phases;                     // where the loop's wall time went
 };
 
 // Runs the case. Throws InputError (bad geometry), NumericalFailure (after writing

@@ -24,6 +24,7 @@
 #include <type_traits>
 
 #include "core/cell_index.hpp"
+#include "core/phase_times.hpp"
 #include "core/particles.hpp"
 #include "physics/density_diffusion.hpp"
 #include "core/pair_loop.hpp"
@@ -41,6 +42,8 @@ namespace wavesph {
 struct ForceResult {
   double dt = std::numeric_limits<double>::infinity();  // proposed time step [s]
   std::int64_t leaked = -1;  // index of a fluid particle found behind a wall, or -1
+  double pre_seconds = 0;    // wall-clock time of the passes before the pair loop [s]
+  double pair_seconds = 0;   // wall-clock time of the pair loop [s]
 };
 
 template <class Kernel, class Viscosity, bool kXsph, bool kKgc = false, class Wall = RepulsiveWall>
@@ -71,9 +74,13 @@ class WcsphForces {
  private:
   template <bool kDiffusion>
   ForceResult evaluate_pass(Particles& s, const CellIndex& cells) const {
+    ForceResult res;
+    PhaseTimer pre(res.pre_seconds);
     update_pressure(s, eos_);
     if constexpr (kKgc) correction_.compute(s, cells, kernel_, prm_.kernel_correction_x_min);
     if constexpr (kDiffusion) diffusion_.compute(s, cells, kernel_, eos_);
+    pre.stop();
+    PhaseTimer pairs(res.pair_seconds);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
     const double h = prm_.h, four_h2 = 4.0 * h * h;
     constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
@@ -114,7 +121,7 @@ class WcsphForces {
       s.tau_xz.swap(s.tau_new_xz);
       s.tau_zz.swap(s.tau_new_zz);
     }
-    ForceResult res;
+    pairs.stop();
     res.dt = prm_.cfl * std::min(dt_f, dt_cv);
     res.leaked = leaked == std::numeric_limits<std::int64_t>::max() ? -1 : leaked;
     return res;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -71,11 +72,14 @@ class WcsphSolver final : public Stepper {
   double evaluate_rates() override { return evaluate(Clock{}).dt; }
 
   void step(Clock& clock, double dt_max) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double timed_before = times.sort + times.lists + times.filter + times.pre_passes + times.pairs;
     clock.n_lost += std::exchange(pending_.n_lost, 0);
     clock.n_overtopped += std::exchange(pending_.n_overtopped, 0);
     clock.overtopped_volume += std::exchange(pending_.overtopped_volume, 0.0);
     sort(clock);
     if (prm_.shepard.period > 0 && clock.step > 0 && clock.step % prm_.shepard.period == 0) {
+      PhaseTimer filter(times.filter);
       shepard_filter(s_, cells_, forces_.kernel(), prm_.shepard, rho_buf_);
     }
     if (piston_) start_piston(clock);
@@ -103,6 +107,9 @@ class WcsphSolver final : public Stepper {
     clock.dt_next = dt_next;
     ++clock.step;
     check_finite(clock);
+    // The rest of the step: the integrator, the wavemaker, the checks.
+    const double timed = times.sort + times.lists + times.filter + times.pre_passes + times.pairs - timed_before;
+    times.integration += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - timed;
   }
 
  private:
@@ -137,6 +144,8 @@ class WcsphSolver final : public Stepper {
 
   void sort(Clock& clock) {
     const SortResult r = cells_.sort(s_, grid_);
+    times.sort += r.sort_seconds;
+    times.lists += r.list_seconds;
     if (r.escaped >= 0) {
       throw NumericalFailure(fmt::format(
           "fluid particle {} escaped the domain at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}): "
@@ -151,6 +160,8 @@ class WcsphSolver final : public Stepper {
 
   ForceResult evaluate(const Clock& clock) {
     const ForceResult r = forces_.evaluate(s_, cells_);
+    times.pre_passes += r.pre_seconds;
+    times.pairs += r.pair_seconds;
     if (r.leaked >= 0) {
       const std::size_t i = static_cast<std::size_t>(r.leaked);
       throw NumericalFailure(fmt::format(
