@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of dam-break runs (issue 2; notes/dam_break.md): the surge front's relative error against
+"""Figures of dam-break runs (notes/dam_break.md): the surge front's relative error against
 Martin & Moyce (1952) and Koshizuka & Oka (1996), the column height's against Martin & Moyce, and the
 first fall of the column's centre of mass against the incompressible release (when the series starts at
 t = 0 and reaches 30 ms), and the run time against those errors (from each run's log.txt). The measures are

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The dam break's validation runs, outside CI (issue 2; the CI-sized checks are in
+# The dam break's validation runs, outside CI (the CI-sized checks are in
 # tests/regression/test_dam_break.cpp): cases/dam_break.toml at a/20 (the CI resolution), a/40 (the shipped
 # one) and a/80, to T = 3.4, then the error tables of scripts/dam_break_figures.py (notes/dam_break.md) and
 # the plots of scripts/plot_run.py into OUT/<run>/plots/. About 7 min on 2 cores, most of it the a/80 run.

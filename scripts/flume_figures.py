@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of a wave-flume run (issue 3): wave heights at each gauge by zero up-crossing, the wavelength
+"""Figures of a wave-flume run: wave heights at each gauge by zero up-crossing, the wavelength
 from the phase lag between gauges, the height decay along the flume, and for long runs the steadiness of
 the wave in front of the wall and of the paddle's mean position.
 

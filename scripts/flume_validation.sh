@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The wave flume's long validation runs, outside CI (issue 3; the CI-sized versions are in
+# The wave flume's long validation runs, outside CI (the CI-sized versions are in
 # tests/regression/test_flume.cpp):
 #  1. generation and decay: cases/flume.toml (12 particles per wave height, wall 8.5 m away) to 12 s;
 #  2. absorption over 40 s, on and off: the flume shortened to 1.5 L (the wall's reflection comes back in

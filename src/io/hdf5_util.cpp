@@ -70,7 +70,7 @@ bool write_all(int fd, const char* data, std::size_t n) {
   return true;
 }
 
-// A crash at a chosen instant of a durable commit, for the tests of issue 5 (a kill at any instant leaves a
+// A crash at a chosen instant of a durable commit, for the checkpoint tests (a kill at any instant leaves a
 // valid checkpoint): WAVESPH_CRASH_IN_COMMIT="N:STAGE" sends SIGKILL to this process in its N-th durable
 // commit (from 1) at STAGE: `write` (half of the temporary file written), `rename` (the temporary file
 // complete and synced, not yet renamed) or `directory` (renamed, the directory not yet synced). Unset: nothing.

@@ -1,4 +1,4 @@
-// Analysis of the caisson force series (DESIGN.md §4, "Analysis the users do on every run"; issue 4,
+// Analysis of the caisson force series (DESIGN.md §4, "Analysis the users do on every run",
 // item 5): the reference study's smoothing filter, the segmentation of the series into waves, and per
 // wave the first maximum F1 (the short, high impact of the water on the wall) and the second maximum F2
 // (the water column falling back after its run-up). Pure functions: no I/O.

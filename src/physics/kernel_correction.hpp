@@ -12,16 +12,12 @@
 //   dρ_a/dt = Σ_b m_b v_ab·∇̃_a W_ab,   dv_a/dt = −Σ_b m_b (P_a/ρ_a² + P_b/ρ_b²) ∇̃_a W_ab + …
 // The pair factor is symmetric and scalar, so the pair forces stay equal, opposite and central (linear and
 // angular momentum are conserved) and the pressure forces do exactly the work that changes the internal
-// energy Σ_a m_a e(ρ_a). Measured on cases/still_tank.toml, the alternatives fail: the full matrix L_a in
-// the pressure term alone pumps energy (kinetic energy 1 J/m after 4 s, against 0.04 J/m at 2 s with the
-// plain gradient), and in continuity too the water column sinks by 2 cm or more (continuity no longer
-// tracks a rearrangement of the particles).
+// energy Σ_a m_a e(ρ_a); the full matrix L_a does not (notes/kernel_correction.md).
 //
 // The support counted in A_a includes the wall particles (volume m_k/ρ_k = dx²): the repulsive force,
 // calibrated for the plain gradient, carries the fluid missing beyond a wall, and c_a corrects only the
-// moment of the fluid's arrangement (with the fluid alone counted, c_a ≈ 1.6 next to the bed and the
-// still tank's pressure 2h above it swings between −1 % and −9 % of ρgd). Near a free surface (smallest eigenvalue λ of A_a ≤ 0.75, the
-// threshold of Marrone et al. 2010, JCP 229) the support is truncated and c_a = 1 (plain gradient).
+// moment of the fluid's arrangement (notes/kernel_correction.md). Near a free surface (smallest eigenvalue
+// λ of A_a ≤ 0.75, the threshold of Marrone et al. 2010, JCP 229) the support is truncated and c_a = 1.
 // A case may restrict the correction to x ≥ x_min (`kernel_gradient_correction_x_min`): before it c_a = 1, so
 // there a hydrostatic pressure settles 2–4 % steeper; the pair factor stays symmetric, so the conservation
 // laws hold across the edge.

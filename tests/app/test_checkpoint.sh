@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Checkpoints from the command line (issue 5): SIGTERM stops a run after its step with status 4 and
+# Checkpoints from the command line: SIGTERM stops a run after its step with status 4 and
 # `wavesph resume` continues it; runs killed with SIGKILL at random instants (also inside checkpoint
 # writes: one every few steps) and resumed each time end with the series of a run never stopped, byte
 # for byte; a full disk (a 1.5 MB tmpfs, in a private mount namespace of `unshare`; skipped where that is

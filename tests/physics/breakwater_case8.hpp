@@ -1,4 +1,4 @@
-// The reference study's case 8 as the breakwater formulas see it (DESIGN.md §4; issue 4's worked check).
+// The reference study's case 8 as the breakwater formulas see it (DESIGN.md §4; the worked check of the formulas).
 #pragma once
 
 #include "physics/breakwater_formulas.hpp"

@@ -1,4 +1,4 @@
-// Breakwater design formulas (physics/breakwater_formulas.hpp): issue 4's worked case, the structure of
+// Breakwater design formulas (physics/breakwater_formulas.hpp): the worked case 8, the structure of
 // Goda's and Takahashi's formulas (their limits), the force against a direct integral of the pressure
 // profile, and every cell of the PROVERBS map.
 #include <gtest/gtest.h>
@@ -19,7 +19,7 @@ namespace {
 constexpr double g = 9.81;
 constexpr double rho = 1000;
 
-TEST(BreakwaterFormulas, WorkedCase8OfIssue4) {
+TEST(BreakwaterFormulas, WorkedCase8) {
   // H = 0.12 m, T = 1.3 s, design height 1.8·H. Tolerances: half a unit in the issue's last digit.
   const BreakwaterAssessment a = assess_breakwater(case8_section(), 0.12, 1.3, 1.8, BermWidth::kEquivalent, rho, g);
   EXPECT_NEAR(a.wave.H_D, 0.216, 1e-15);

@@ -40,7 +40,7 @@ double lattice_error(double h_over_dx) {
 }
 
 TYPED_TEST(KernelTest, PartitionOfUnityOnALattice) {
-  // Σ W V = 1 within 1e-3 on a regular lattice (issue 2's acceptance) is reached at h/dx = 10 by all three
+  // Σ W V = 1 within 1e-3 on a regular lattice is reached at h/dx = 10 by all three
   // kernels; it converges as h/dx grows. At the solver's h/dx = 1.30 the measured deviations are 5.0e-2
   // (quadratic: its slope at q = 0 makes a cusp that lattice sums resolve slowly), 1.1e-3 (cubic spline)
   // and 1.0e-2 (Wendland C2), printed here; only the convergence is asserted.

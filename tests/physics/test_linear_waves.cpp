@@ -22,7 +22,7 @@ long double kd_by_bisection(long double k0d) {
 }
 
 TEST(LinearWaves, DispersionToMachinePrecisionFromShallowToDeep) {
-  // kd from 0.05 to 10 (issue 3), in several depths: ω from the exact relation for the chosen k.
+  // kd from 0.05 to 10, in several depths: ω from the exact relation for the chosen k.
   for (double d : {0.05, 0.326, 2.0, 30.0}) {
     for (double kd = 0.05; kd <= 10.0 + 1e-9; kd *= 1.25) {
       const double k = kd / d;
@@ -77,7 +77,7 @@ TEST(LinearWaves, BieselTransferFunctionAgainstItsSinhForm) {
 }
 
 TEST(LinearWaves, ReferenceStudyWave) {
-  // Issue 4's worked check for the study's wave: T = 1.3 s in d = 0.326 m has L = 2.0232 m.
+  // The worked check for the study's wave: T = 1.3 s in d = 0.326 m has L = 2.0232 m.
   const LinearWave w = linear_wave(0.12, 1.3, 0.326, g);
   EXPECT_NEAR(w.length, 2.0232, 5e-5);
   EXPECT_NEAR(w.celerity * 1.3, w.length, 1e-12);

@@ -1,4 +1,4 @@
-// The breakwater (issue 4). Still water against the caisson (cases/breakwater/still_water.toml): the
+// The breakwater. Still water against the caisson (cases/breakwater/still_water.toml): the
 // control-volume integrator's force equals the hydrostatic thrust ½ρg(d − h_b)² per metre, its pressure
 // profile the hydrostatic one, and the wall-particle reaction the same force.
 #include <gtest/gtest.h>
@@ -95,7 +95,7 @@ TEST(Breakwater, DemoCase8RunsThroughAnalyze) {
   }
   EXPECT_GE(r.cv.f1.count, 2u) << "waves counted";
   // A wave of H = 0.12 m against the caisson pushes beyond the still water's ½ρg(d − h_b)² = 103 N/m, and
-  // below the Goda–Takahashi force for the random-wave design height 1.8 H (1150 N/m, issue 4).
+  // below the Goda–Takahashi force for the random-wave design height 1.8 H (1150 N/m).
   const double f_still = 0.5 * kRho * kG * (kDepth - kBerm) * (kDepth - kBerm);
   EXPECT_GT(r.cv.f1.mean, f_still);
   EXPECT_LT(r.cv.f1.max, 1150.0);
@@ -118,7 +118,7 @@ TEST(Breakwater, DemoCase8RunsThroughAnalyze) {
   EXPECT_TRUE(std::isfinite(r.overtopping_total));
 }
 
-// Issue 5's bit-exact restart at CI resolution, with waves on the caisson: the demo run above (one thread)
+// The bit-exact restart at CI resolution, with waves on the caisson: the demo run above (one thread)
 // resumed on two threads from its checkpoint at t = 5 s, the waves' fourth impact under way, gives the
 // same bytes in every series, the last snapshot and the picture of the largest force.
 TEST(Breakwater, DemoResumedFromItsLastButOneCheckpointGivesTheSameBits) {

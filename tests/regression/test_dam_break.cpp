@@ -40,15 +40,15 @@ TEST(DamBreak, SurgeFrontAndColumnHeightFollowMartinMoyce) {
   const Csv front = read_csv(std::string(WAVESPH_SOURCE_DIR) + "/tests/data/martin_moyce_1952_n2.csv");
   const Csv height = read_csv(std::string(WAVESPH_SOURCE_DIR) + "/tests/data/martin_moyce_1952_n2_height.csv");
 
-  // Surge front: the rightmost fluid particle, from the centre line. Tolerance: 10 % of Z (issue 2).
-  // Issue 2 asks for it from T = 1. Measured (notes/dam_break.md): the SPH front leads the experiment by
+  // Surge front: the rightmost fluid particle, from the centre line. Tolerance: 10 % of Z,
+  // wanted from T = 1. Measured (notes/dam_break.md): the SPH front leads the experiment by
   // 15 % at T = 1.19, falling to 10 % at T ≈ 1.8 (a/20; later at finer resolutions, 17 % at T = 1.19 at
   // a/80), the same for sound-speed coefficients 16 to 40, with artificial viscosity or δ-SPH. The lead is a thin sheet
   // of fluid at the toe, free to slide on a free-slip bed; the experiment's column was 57 mm wide, its toe a
   // few mm thick, where bed friction and surface tension act (the 2.6 times larger column of K&O runs 4–6 %
   // ahead of it for T < 1.6). Finer resolutions lead more, not less (largest error from T = 2: 8.3 % at a/20,
   // 10.5 % at a/40, 12.3 % at a/80). So the 10 % is asserted from T = 2 at this resolution and the early
-  // figure is printed; issue 2 stays open on it.
+  // figure is printed.
   std::vector<double> T, Z;
   for (std::size_t i = 0; i < diag.rows(); ++i) {
     T.push_back(diag["t"][i] * std::sqrt(2 * kG / kA));
@@ -70,7 +70,7 @@ TEST(DamBreak, SurgeFrontAndColumnHeightFollowMartinMoyce) {
               100 * worst_early, 100 * worst);
 
   // Residual column height at the back wall (the centre line): the highest fluid particle within dx of it.
-  // Tolerance: 10 % of η (issue 2), over all the data up to the end of the run.
+  // Tolerance: 10 % of η, over all the data up to the end of the run.
   std::vector<double> tau, eta;
   for (const std::string& snap : snapshots(dir)) {
     const auto x = read_snapshot_field(snap, "x"), z = read_snapshot_field(snap, "z");

@@ -1,4 +1,4 @@
-// The numerical wave flume (DESIGN.md §3, §5; issue 3's acceptance at CI size):
+// The numerical wave flume (DESIGN.md §3, §5, at CI size):
 //  - generation: the first fully developed waves one wavelength from the paddle have the target height
 //    and the wavelength of the dispersion relation, before the wall's reflection comes back;
 //  - absorption: in a short flume closed by a reflecting wall, the height in front of the wall stays
@@ -23,7 +23,7 @@ namespace {
 using namespace wavesph::testing;
 
 const LinearWave kWave = linear_wave(0.10, 1.3, 0.326, 9.81);  // cases/flume.toml
-// CI resolution: H/6, 20 particles per depth (see the issue-3 note for finer ones).
+// CI resolution: H/6, 20 particles per depth (scripts/flume_validation.sh runs finer ones).
 const std::string kCiDx = "resolution.dx=0.016667";
 
 std::string points(double x_wall) {
@@ -81,8 +81,8 @@ TEST(Flume, GenerationWavelengthAndHeightAtThePaddle) {
   std::printf("[flume generation] G1 (1 L): %zu waves, mean height %.4f m (target %.3f, %+.1f %%); wavelength "
               "%.4f m (theory %.4f, %+.1f %%); %zu fluid particles\n", waves.size(), h1, kWave.height,
               100 * (h1 / kWave.height - 1), L_measured, L, 100 * (L_measured / L - 1), sum.n_fluid);
-  EXPECT_NEAR(L_measured / L, 1.0, 0.05);      // issue 3: within 5 % of the dispersion relation
-  // Issue 3: the first fully developed waves at 1 L within 10 % of the target. Met with the walls'
+  EXPECT_NEAR(L_measured / L, 1.0, 0.05);      // within 5 % of the dispersion relation
+  // The first fully developed waves at 1 L within 10 % of the target. Met with the walls'
   // pressure-following repulsion and no density filter (cases/flume.toml); with DESIGN.md §2's still-water
   // factor and the Shepard filter they were 24 % low (notes/flume_decay.md §8).
   EXPECT_NEAR(h1 / kWave.height, 1.0, 0.10);
@@ -140,7 +140,7 @@ TEST(Flume, AbsorptionKeepsTheWaveInFrontOfTheWallSteady) {
               "paddle mean position on %.4f → %.4f m (stroke %.4f)\n", on.early, on.late,
               100 * (on.late / on.early - 1), off.early, off.late, 100 * (off.late / off.early - 1),
               on.paddle_mean_early, on.paddle_mean_late, kWave.stroke);
-  // With absorption every wave from 6 s on is within ±15 % of their mean (issue 3, from wave 6 on).
+  // With absorption every wave from 6 s on is within ±15 % of their mean (from wave 6 on).
   std::vector<double> h;
   for (const Wave& w : on.waves) if (w.t_start >= 6.0) h.push_back(w.height);
   double mean = 0;

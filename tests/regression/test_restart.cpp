@@ -1,4 +1,4 @@
-// Restart gives the same bits (STYLE.md principle 5, issue 5): the breakwater demo made coarse, with the
+// Restart gives the same bits (STYLE.md principle 5): the breakwater demo made coarse, with the
 // piston absorbing, SPS and the Shepard filter, run 2N steps straight and N + resume + N (also on another
 // thread count): every series file and the final snapshot are the same bytes. A damaged newest checkpoint
 // is skipped with a warning; with none valid, or with a changed case, resume refuses.

@@ -72,7 +72,7 @@ void check_kinetic_energy_decays(const StillTankRun& r) {
 }
 
 
-// Issue 2's acceptance: hydrostatic pressure within 2 % of ρgd away from the walls and the surface.
+// Hydrostatic pressure within 2 % of ρgd away from the walls and the surface.
 // The case has the kernel gradient correction on (numerics.kernel_gradient_correction): with the plain
 // gradient the operator's moment −Σ V_b z_ab² F_ab is about 0.965 on the arrangement the tank settles to,
 // the pressure grows 3.5 % too steeply and at 2 s it is up to 6.7 % of ρgd high (next to the bed; 0.8 %
@@ -94,7 +94,7 @@ void check_pressure_is_hydrostatic(const StillTankRun& r) {
   // Pressure error averaged over layers dx thick in the middle of the tank (≥ 0.1 m = 7.7 h from the side
   // walls, away from the corners), from 2h above the bed's wall particles to 2h below the surface (one
   // kernel support from both: the kernel is whole and the wall force does not reach). Tolerance: 2 % of
-  // the bed pressure ρgd (issue 2's acceptance).
+  // the bed pressure ρgd.
   double worst = 0, worst_local = 0;
   for (double z_lo = 2 * h; z_lo + dx <= z_surface - 2 * h + 1e-12; z_lo += dx) {
     double sum_err = 0, sum_ref = 0;
