@@ -23,7 +23,8 @@ add_executable(wavesph_unit_tests
   io/test_formulas_report.cpp
   io/test_csv_table.cpp
   io/test_json_writer.cpp
-  io/test_analyze_report.cpp)
+  io/test_analyze_report.cpp
+  io/test_run.cpp)
 target_link_libraries(wavesph_unit_tests PRIVATE wavesph_io GTest::gtest_main)
 target_compile_definitions(wavesph_unit_tests PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            WAVESPH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/unit")

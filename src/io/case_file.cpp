@@ -1,6 +1,7 @@
 #include "io/case_file.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -9,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "physics/linear_waves.hpp"
 #include "physics/solver_registry.hpp"
 
 namespace wavesph {
@@ -246,6 +248,32 @@ void read_checkpoint(TomlSection sec, Case& c) {
   sec.finish();
 }
 
+// The wave the paddle makes at the case's depth (linear theory), refused where the particles cannot carry
+// it or where it would break at the paddle. A wave needs L ≥ 10 dx: the kernel spans 2h ≈ 3.7 dx, so a
+// shorter one is under three kernel widths long; and H > dx, or its crest and trough lie within one row
+// of particles (the shipped cases have 8–12 per height). The steepness limit is Miche's (1944),
+// H/L = 0.142·tanh(kd): a steeper wave breaks, which linear theory and the piston's transfer function
+// (physics/linear_waves.hpp) do not describe.
+void check_wave(TomlSection& sec, const Case& c, const WavemakerSpec& w) {
+  constexpr double kMinPerWavelength = 10, kMinPerHeight = 1, kMiche = 0.142;
+  const double d = c.depth();
+  if (!(d > 0)) return;  // no water above the bed: the geometry refuses the case (build_scene)
+  const LinearWave wave = linear_wave(w.height, w.period, d, c.gravity);
+  const double dx = c.sph.dx;
+  sec.check(wave.length >= kMinPerWavelength * dx, "period",
+            fmt::format("the wavelength L = {:.4g} m (linear theory in d = {:.4g} m) is {:.3g} dx: it needs at "
+                        "least {:g} particles per wavelength, L ≥ {:.4g} m (a longer period or a smaller dx)",
+                        wave.length, d, wave.length / dx, kMinPerWavelength, kMinPerWavelength * dx));
+  const double limit = kMiche * std::tanh(wave.kd);
+  sec.check(w.height / wave.length < limit, "height",
+            fmt::format("H/L = {:.4g} is at or beyond the breaking limit 0.142·tanh(kd) = {:.4g} (Miche 1944; "
+                        "L = {:.4g} m, kd = {:.4g}): the wave would break at the paddle, H < {:.4g} m",
+                        w.height / wave.length, limit, wave.length, wave.kd, limit * wave.length));
+  sec.check(w.height > kMinPerHeight * dx, "height",
+            fmt::format("H = {:g} m is not more than dx = {:g} m: the particles cannot resolve the wave (the "
+                        "shipped cases have 8–12 particles per height)", w.height, dx));
+}
+
 void read_wavemaker(TomlSection sec, Case& c) {
   WavemakerSpec w;
   w.where = sec.where();
@@ -264,6 +292,7 @@ void read_wavemaker(TomlSection sec, Case& c) {
   sec.check(w.height > 0, "height", "must be > 0 [m]");
   w.period = sec.real("period");
   sec.check(w.period > 0, "period", "must be > 0 [s]");
+  check_wave(sec, c, w);
   w.ramp = sec.real("ramp", 2.0 * w.period);
   sec.check(w.ramp >= 0, "ramp", "must be ≥ 0 [s] (0 = no ramp)");
   w.absorption = sec.flag("absorption", true);
@@ -372,6 +401,33 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   read_time(root.table("time", true), c);
   root.finish();
   return c;
+}
+
+double FluidSpec::top() const {
+  switch (shape) {
+    case Shape::kRectangle: return max[1];
+    case Shape::kPolygon: {
+      double z = -1e300;
+      for (const Point& p : points) z = std::max(z, p[1]);
+      return z;
+    }
+    case Shape::kBelowLevel: return level;
+  }
+  return 0;
+}
+
+double Case::z_swl() const {
+  double z = -1e300;
+  for (const FluidSpec& f : fluids) z = std::max(z, f.top());
+  return z;
+}
+
+double Case::z_bed() const {
+  double z = 1e300;
+  for (const WallSpec& w : walls) {
+    for (const Point& p : w.points) z = std::min(z, p[1]);
+  }
+  return z;
 }
 
 Case load_case(const std::string& path, const std::vector<std::string>& overrides) {

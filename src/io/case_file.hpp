@@ -34,6 +34,8 @@ struct FluidSpec {
   double x_min = -1e300, x_max = 1e300;  // below_level: optional horizontal bounds [m]
   std::string where;
   std::string path;                 // "geometry.fluid[i]"
+  // The region's top: the free surface its hydrostatic density is measured from [m].
+  double top() const;
 };
 
 // A piston wavemaker (DESIGN.md §3) driving one of the walls.
@@ -107,6 +109,13 @@ struct Case {
   double series_interval = 0;    // [s]
   CheckpointSpec checkpoint;
   toml::table resolved;     // the case with every default filled in
+
+  // The still-water level: the highest top of the fluid regions [m].
+  double z_swl() const;
+  // The bed: the lowest point of the walls [m].
+  double z_bed() const;
+  // The still-water depth d = z_swl − z_bed [m].
+  double depth() const { return z_swl() - z_bed(); }
 };
 
 // Parses `text` (named `file` in errors), applies the overrides ("section.key=value") and validates.

@@ -36,20 +36,6 @@ struct Box {
   }
 };
 
-// Top of the fluid region: the free surface its hydrostatic density is measured from.
-double region_top(const FluidSpec& f) {
-  switch (f.shape) {
-    case FluidSpec::Shape::kRectangle: return f.max[1];
-    case FluidSpec::Shape::kPolygon: {
-      double top = -1e300;
-      for (const Point& p : f.points) top = std::max(top, p[1]);
-      return top;
-    }
-    case FluidSpec::Shape::kBelowLevel: return f.level;
-  }
-  return 0;
-}
-
 void add_wall(Particles& s, const WallSpec& w, Kind kind, double db_target, double mass, double rho0) {
   // Points along the polyline: every vertex, and each segment cut into pieces of about Δb.
   std::vector<Point> pts;
@@ -158,13 +144,10 @@ Scene build_scene(const Case& c) {
     for (const Point& p : w.points) walls_box.add(p);
   }
   const double dx = c.sph.dx;
-  const double z_bed = walls_box.z_lo;
-
-  // Still-water level and depth: the highest fluid top above the lowest wall point.
-  double z_swl = -1e300;
-  for (const FluidSpec& f : c.fluids) z_swl = std::max(z_swl, region_top(f));
+  const double z_bed = c.z_bed();
+  const double z_swl = c.z_swl();
   sc.sph.z_swl = z_swl;
-  sc.sph.depth = z_swl - z_bed;
+  sc.sph.depth = c.depth();
   if (!(sc.sph.depth > 0)) {
     throw InputError(fmt::format("{}: geometry.fluid: the fluid's top ({} m) is not above the lowest wall "
                                  "point ({} m)", c.file, z_swl, z_bed));
@@ -202,7 +185,7 @@ Scene build_scene(const Case& c) {
                                    "(they span [{}, {}] x [{}, {}] m)", f.where, f.path, b.x_lo, b.x_hi, b.z_lo,
                                    b.z_hi, walls_box.x_lo, walls_box.x_hi, walls_box.z_lo, walls_box.z_hi));
     }
-    const double top = region_top(f);
+    const double top = f.top();
     const long i0 = static_cast<long>(std::floor(b.x_lo / dx)), i1 = static_cast<long>(std::ceil(b.x_hi / dx));
     const long j0 = static_cast<long>(std::floor(b.z_lo / dx)), j1 = static_cast<long>(std::ceil(b.z_hi / dx));
     std::size_t n_here = 0;

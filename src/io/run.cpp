@@ -82,7 +82,8 @@ class RunObserver final : public StepObserver {
   // `resume`: the series files exist and are continued (after restore_outputs).
   RunObserver(const Case& c, const Scene& scene, Stepper& stepper, const fs::path& dir, Log& log,
               std::FILE* console, double t_end, std::optional<std::uint64_t> max_steps, bool resume)
-      : c_(c), case_text_(resolved_toml(c)), stepper_(stepper), z_swl_(scene.sph.z_swl), dir_(dir), log_(log),
+      : c_(c), case_text_(resolved_toml(c)), stepper_(stepper), z_swl_(scene.sph.z_swl), c0_(scene.sph.c0),
+        dt_rest_(scene.sph.cfl * scene.sph.h / scene.sph.c0), dir_(dir), log_(log),
         diag_((dir / "series" / "diagnostics.csv").string(),
               {"t", "step", "dt", "n_fluid", "n_wall", "mass", "e_kin", "e_pot", "rho_min", "rho_max", "n_lost",
                "x_max", "z_max", "v_max", "n_overtopped", "overtopping"}, resume),
@@ -127,6 +128,7 @@ class RunObserver final : public StepObserver {
   }
 
   void after_step(const Clock& clock) override {
+    check_time_step(clock);
     output(clock, false);
     const double wall = c_.checkpoint.wall_interval;
     if (checkpoints_.due(clock.t) ||
@@ -186,10 +188,12 @@ class RunObserver final : public StepObserver {
     }
   }
 
-  // Writes a checkpoint of the state after the step just taken (unless one is there already).
+  // Writes a checkpoint of the state after the step just taken (unless one is there already); a state
+  // that is not physical is a NumericalFailure instead, never a checkpoint.
   void checkpoint(const Clock& clock) {
     checkpoints_.advance(clock.t);
     if (clock.step == last_checkpoint_step_ && !last_checkpoint_.empty()) return;
+    check_state(compute_diagnostics(stepper_.particles(), c_.gravity), clock);
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < series_files_.size(); ++i) {
       series_files_[i]->sync();
@@ -243,8 +247,50 @@ class RunObserver final : public StepObserver {
  private:
   static std::string snapshot_name(std::uint64_t i) { return fmt::format("snapshot_{:06}.h5", i); }
 
+  // A blown-up run whose values stay finite, so that the solver's own checks (NaN, a particle through a
+  // wall or out of the domain) do not see it: the step the forces propose collapses, and densities go
+  // negative. At rest the step is CFL·h/c0; a thousandth of that takes speeds of a thousand times the
+  // speed of sound or accelerations of 10⁶ c0²/h, which no resolved flow has.
+  static constexpr double kCollapsedStep = 1e-3;  // [-] of CFL·h/c0
+
+  // The fluid particle of the largest `badness(i)` (NaN counts as the largest), for the failure's message.
+  template <class Badness>
+  std::size_t worst_fluid_particle(Badness badness) const {
+    const Particles& s = stepper_.particles();
+    std::size_t worst = s.size();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
+      if (worst == s.size() || !(badness(i) <= badness(worst))) worst = i;
+    }
+    return worst < s.size() ? worst : 0;
+  }
+
+  void check_time_step(const Clock& clock) const {
+    if (!(clock.dt_next < kCollapsedStep * dt_rest_)) return;
+    const Particles& s = stepper_.particles();
+    const auto speed = [&](std::size_t i) { return std::hypot(s.vx[i], s.vz[i]); };
+    const std::size_t fastest = worst_fluid_particle(speed);
+    const double v_max = speed(fastest);
+    throw NumericalFailure(fmt::format(
+        "the time step collapsed to {:.3g} s at t = {:.6f} s (step {}), {:.2g} of CFL·h/c0 = {:.3g} s: the flow is "
+        "no longer resolved (fluid particle {} at x = {:.6g} m, z = {:.6g} m moves at {:.3g} m/s; c0 = {:.4g} m/s)",
+        clock.dt_next, clock.t, clock.step, clock.dt_next / dt_rest_, dt_rest_, s.id[fastest], s.x[fastest],
+        s.z[fastest], v_max, c0_));
+  }
+
+  void check_state(const Diagnostics& d, const Clock& clock) const {
+    if (d.n_fluid == 0 || (d.rho_min > 0 && std::isfinite(d.rho_max) && std::isfinite(d.e_kin))) return;
+    const Particles& s = stepper_.particles();
+    const std::size_t worst = worst_fluid_particle([&](std::size_t i) { return -s.rho[i]; });
+    throw NumericalFailure(fmt::format(
+        "fluid particle {} has density {:.4g} kg/m³ at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}): the state "
+        "is not physical (density range [{:.4g}, {:.4g}] kg/m³, largest speed {:.3g} m/s; c0 = {:.4g} m/s)",
+        s.id[worst], s.rho[worst], s.x[worst], s.z[worst], clock.t, clock.step, d.rho_min, d.rho_max, d.v_max, c0_));
+  }
+
   void write_series(const Clock& clock) {
     const Diagnostics d = compute_diagnostics(stepper_.particles(), c_.gravity);
+    check_state(d, clock);
     diag_.row({clock.t, static_cast<double>(clock.step), clock.dt, static_cast<double>(d.n_fluid),
                static_cast<double>(d.n_wall), d.mass, d.e_kin, d.e_pot, d.rho_min, d.rho_max,
                static_cast<double>(clock.n_lost), d.x_max, d.z_max, d.v_max, static_cast<double>(clock.n_overtopped),
@@ -289,6 +335,8 @@ class RunObserver final : public StepObserver {
   std::string case_text_;  // the resolved case, stored in checkpoints
   Stepper& stepper_;
   double z_swl_;  // still-water level: gauges report η = z_s − z_swl
+  double c0_;     // speed of sound [m/s]
+  double dt_rest_;  // the step of the fluid at rest, CFL·h/c0 [s]
   fs::path dir_;
   Log& log_;
   CsvSeries diag_;
@@ -364,6 +412,8 @@ RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, Log& lo
   try {
     run_time_loop(stepper, clock, t_end, obs);
     obs.checkpoint(clock);
+    sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    obs.output(clock, true);
   } catch (const NumericalFailure& e) {
     obs.finish();
     log.line(fmt::format("error: {}", e.what()), false);
@@ -383,8 +433,6 @@ RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, Log& lo
     }
     throw;
   }
-  sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  obs.output(clock, true);
   obs.finish();
   sum.checkpoint = obs.last_checkpoint();
   sum.stop_signal = g_stop_signal;

@@ -30,6 +30,16 @@ one_line
 expect 2 "numerics.cfl: must be in" -- "$exe" check "$src/cases/still_tank.toml" --set numerics.cfl=3
 expect 2 "time.ends?: unknown key" -- "$exe" check "$src/cases/still_tank.toml" --set time.ends=3
 expect 2 "" -- "$exe" run "$work/does_not_exist.toml"
+# A wave the particles cannot carry (T = 1 µs: L = 1.6e-12 m) is refused by every sub-command alike, naming
+# file, line and key, before a run directory is made.
+printf 'base = "%s/cases/flume.toml"\n[wavemaker]\nperiod = 1e-6\n' "$src" > "$work/short_wave.toml"
+for cmd in check formulas "run -o $work/short_wave"; do
+  expect 2 "^wavesph: error: .*short_wave.toml:3:[0-9]+: wavemaker.period: .*particles per wavelength" -- \
+    "$exe" $cmd "$work/short_wave.toml"
+  one_line
+done
+[ -e "$work/short_wave" ] && { echo "FAIL: a refused wave made a run directory"; fail=1; }
+expect 2 "wavemaker.height: .*breaking limit" -- "$exe" check "$src/cases/flume.toml" --set wavemaker.height=0.5
 # A short run: the run directory and its files; --threads is logged.
 expect 0 "results in" -- "$exe" run "$src/cases/dam_break.toml" -o "$work/run" --threads 2 --max-steps 20 \
   --set resolution.dx=5e-3

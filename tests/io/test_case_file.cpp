@@ -241,7 +241,7 @@ TEST(CaseFile, WavemakerAndGauges) {
   EXPECT_NE(resolved_toml(c).find("drift_time"), std::string::npos) << "defaults in the resolved case";
 
   // Each bad edit of the flume: {from, to, key named, reason}.
-  const std::array<std::array<const char*, 4>, 10> bad = {{
+  const std::array<std::array<const char*, 4>, 14> bad = {{
       {"wall = \"paddle\"", "wall = \"flap\"", "wavemaker.wall", "no geometry.wall"},
       {"[[0.0, 0.6], [0.0, 0.0]]", "[[0.0, 0.0], [0.0, 0.6]]", "wavemaker.wall", "from top to bottom"},
       {"height = 0.05", "height = -0.05", "wavemaker.height", "must be > 0"},
@@ -252,6 +252,11 @@ TEST(CaseFile, WavemakerAndGauges) {
       {"x = 1.0", "x = 4.0", "gauge[0].x", "outside the walls"},
       {"name = \"G1\"", "name = \"G,1\"", "gauge[0].name", "without commas"},
       {"[time]", "[[gauge]]\nname = \"G1\"\nx = 2.0\n[time]", "gauge[1].name", "already the name"},
+      // The wave must be resolved by the particles and must not break at the paddle (L = 2.45 m, kd = 0.77).
+      {"period = 1.5", "period = 1e-6", "wavemaker.period", "particles per wavelength"},
+      {"period = 1.5", "period = 0.3", "wavemaker.period", "L ≥ 0.2 m"},
+      {"height = 0.05", "height = 0.24", "wavemaker.height", "breaking limit"},
+      {"height = 0.05", "height = 0.02", "wavemaker.height", "not more than dx"},
   }};
   for (const auto& [from, to, key, reason] : bad) expect_refused(error_of(flume_edit(from, to)), key, reason);
   expect_refused(error_of(kFlume, {"wavemaker.absorption=maybe"}), "wavemaker.absorption", "must be");
