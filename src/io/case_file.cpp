@@ -186,9 +186,18 @@ void read_breakwater(TomlSection sec, Case& c) {
   sec.check(b.slope_top_x() > b.toe_x, "caisson_face_x",
             fmt::format("the slope would not rise seawards: caisson_face_x − berm_width = {} m must be beyond "
                         "mound_toe_x = {} m", b.slope_top_x(), b.toe_x));
+  // The still water stands over the berm and below the crest: the section of Goda's and Takahashi's
+  // formulas (physics/breakwater_formulas.hpp: d > 0 over the berm, h_c ≥ 0).
+  const double z_swl = c.z_swl();
+  sec.check(z_swl > b.berm_z(), "mound_height",
+            fmt::format("the still-water level ({} m, the top of geometry.fluid) must be above the berm "
+                        "(bed_z + mound_height = {} m)", z_swl, b.berm_z()));
   b.crest_z = sec.real("caisson_crest_z", 0.566);
   sec.check(b.crest_z > b.berm_z(), "caisson_crest_z",
             fmt::format("must be above the berm (bed_z + mound_height = {} m)", b.berm_z()));
+  sec.check(b.crest_z >= z_swl, "caisson_crest_z",
+            fmt::format("{} m is below the still-water level ({} m, the top of geometry.fluid): the crest "
+                        "freeboard h_c of the formulas must be ≥ 0", b.crest_z, z_swl));
   b.caisson_width = sec.real("caisson_width", 0.30);
   sec.check(b.caisson_width >= 2.0 * c.sph.h, "caisson_width",
             fmt::format("must be ≥ 2h = {:.4g} m (the crest must hold off the water passing over it) [m]", 2.0 * c.sph.h));

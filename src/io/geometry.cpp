@@ -254,10 +254,6 @@ Scene build_scene(const Case& c) {
                        walls_box.z_hi + c.headroom, c.sph.h);
   if (c.breakwater) {
     const BreakwaterSpec& b = *c.breakwater;
-    if (!(z_swl > b.berm_z())) {
-      throw InputError(fmt::format("{}: breakwater: the still-water level ({} m) must be above the berm ({} m)",
-                                   b.where, z_swl, b.berm_z()));
-    }
     sc.grid.x_sink = b.back_x();
     sc.caisson = CaissonFace{b.face_x, b.berm_z(), b.crest_z, 0.5 * dx, b.l_int, b.d_int, b.dy};
     for (const BreakwaterSpec::Volumes& v : b.variants) {

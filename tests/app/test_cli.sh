@@ -40,6 +40,13 @@ for cmd in check formulas "run -o $work/short_wave"; do
 done
 [ -e "$work/short_wave" ] && { echo "FAIL: a refused wave made a run directory"; fail=1; }
 expect 2 "wavemaker.height: .*breaking limit" -- "$exe" check "$src/cases/flume.toml" --set wavemaker.height=0.5
+# Still water above the caisson's crest: refused alike by check, formulas and run (status 2, file:line:key).
+for cmd in check formulas "run -o $work/over_crest"; do
+  expect 2 "^wavesph: error: .*base.toml:[0-9]+:[0-9]+: breakwater.caisson_crest_z: .*below the still-water level" -- \
+    "$exe" $cmd "$src/cases/breakwater/case08.toml" --set "geometry.fluid[0].level=0.6"
+  one_line
+done
+[ -e "$work/over_crest" ] && { echo "FAIL: a refused case made a run directory"; fail=1; }
 # A short run: the run directory and its files; --threads is logged.
 expect 0 "results in" -- "$exe" run "$src/cases/dam_break.toml" -o "$work/run" --threads 2 --max-steps 20 \
   --set resolution.dx=5e-3

@@ -382,13 +382,15 @@ TEST(CaseFile, BreakwaterDrawsItsWallsAndTheCaissonFace) {
   }
   EXPECT_EQ(n_caisson, 39u + 30u);  // face 0.385 m and crest 0.30 m at Δb = 0.01 m (the last point once)
 
-  const std::array<std::array<const char*, 4>, 6> bad = {{
+  const std::array<std::array<const char*, 4>, 7> bad = {{
       {"berm_width = 0.20", "berm_width = 0.80", "breakwater.caisson_face_x", "would not rise"},
       {"berm_width = 0.20", "berm_width = 0.2\ncaisson_crest_z = 0.1", "breakwater.caisson_crest_z", "above the berm"},
       {"berm_width = 0.20", "berm_width = 0.2\ncaisson_width = 0.01", "breakwater.caisson_width", "must be ≥ 2h"},
       {"berm_width = 0.20", "berm_width = 0.2\n[breakwater.force]\nl_int = 0.005", "breakwater.force.l_int", "must be > dx"},
       {"berm_width = 0.20", "berm_width = 0.2\nequivalent_berm = \"toe\"", "breakwater.equivalent_berm", "unknown value"},
-      {"level = 0.326", "level = 0.15", "breakwater", "above the berm"},
+      {"level = 0.326", "level = 0.15", "breakwater.mound_height", "above the berm"},
+      // Still water over the crest: refused by the reader, so that check, formulas and run agree.
+      {"level = 0.326", "level = 0.6", "breakwater.caisson_crest_z", "below the still-water level"},
   }};
   for (const auto& [from, to, key, reason] : bad) expect_refused(error_of(edit(from, to, kBreakwater)), key, reason);
 }
