@@ -41,32 +41,45 @@ int finished(const RunSummary& sum, const std::string& dir) {
   return kExitOk;
 }
 
-int cmd_run(const std::string& path, std::string out, int threads, std::optional<double> end_time,
-            std::optional<std::uint64_t> max_steps, const std::vector<std::string>& sets, bool overwrite) {
-  const Case c = read_case_arg(path, sets);
-  if (end_time && !(*end_time > 0)) throw InputError("--end-time: must be > 0 [s]");
-  if (threads < 0) throw InputError("--threads: must be ≥ 1");
+// The options of `run` and `resume`, checked (the thread count is checked by resolve_threads).
+RunOptions run_options(int threads, std::optional<double> end_time, std::optional<std::int64_t> max_steps) {
+  if (end_time && !(std::isfinite(*end_time) && *end_time > 0)) {
+    throw InputError(fmt::format("--end-time: must be a finite time > 0 [s], not {}", *end_time));
+  }
+  if (max_steps && *max_steps < 1) {
+    throw InputError(fmt::format("--max-steps: must be ≥ 1 (the steps to take), not {}", *max_steps));
+  }
   RunOptions opt;
-  opt.out_dir = out.empty() ? "runs/" + c.name : out;
   opt.threads = threads;
   opt.end_time = end_time;
-  opt.max_steps = max_steps;
+  if (max_steps) opt.max_steps = static_cast<std::uint64_t>(*max_steps);
+  return opt;
+}
+
+int cmd_run(const std::string& path, std::string out, int threads, std::optional<double> end_time,
+            std::optional<std::int64_t> max_steps, const std::vector<std::string>& sets, bool overwrite) {
+  RunOptions opt = run_options(threads, end_time, max_steps);
+  const Case c = read_case_arg(path, sets);
+  opt.out_dir = out.empty() ? "runs/" + c.name : out;
   opt.overwrite = overwrite || path.empty();  // the demo may be re-run
   install_stop_handlers();
   return finished(run_case(c, opt), opt.out_dir);
 }
 
 int cmd_resume(const std::string& dir, int threads, std::optional<double> end_time,
-               std::optional<std::uint64_t> max_steps) {
-  if (end_time && !(*end_time > 0)) throw InputError("--end-time: must be > 0 [s]");
-  if (threads < 0) throw InputError("--threads: must be ≥ 1");
-  RunOptions opt;
+               std::optional<std::int64_t> max_steps) {
+  RunOptions opt = run_options(threads, end_time, max_steps);
   opt.out_dir = dir;
-  opt.threads = threads;
-  opt.end_time = end_time;
-  opt.max_steps = max_steps;
   install_stop_handlers();
   return finished(resume_run(opt), dir);
+}
+
+// One line: a message's line breaks (a --set value or a file's cell may hold one) shown as "\n".
+std::string one_line(std::string m) {
+  for (std::size_t at = m.find_first_of("\r\n"); at != std::string::npos; at = m.find_first_of("\r\n", at + 2)) {
+    m.replace(at, 1, m[at] == '\n' ? "\\n" : "\\r");
+  }
+  return m;
 }
 
 int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
@@ -198,7 +211,7 @@ int main(int argc, char** argv) {
   std::string case_path, out_dir;
   int threads = 0;
   std::optional<double> end_time;
-  std::optional<std::uint64_t> max_steps;
+  std::optional<std::int64_t> max_steps;  // signed, so that -1 is refused rather than wrapped round
   std::vector<std::string> sets;
   bool overwrite = false;
 
@@ -249,7 +262,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::fprintf(stderr, "wavesph: error: %s (see wavesph --help)\n", one_line(e.what()).c_str());
+    return kExitBadInput;
   }
   try {
     if (*run) return cmd_run(case_path, out_dir, threads, end_time, max_steps, sets, overwrite);
@@ -258,13 +273,13 @@ int main(int argc, char** argv) {
     if (*formulas) return cmd_formulas(case_path, sets, json, design_height_factor);
     if (*analyze) return cmd_analyze(run_dirs, out_dir, t_from, !no_plots);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "wavesph: error: %s\n", e.what());
+    std::fprintf(stderr, "wavesph: error: %s\n", one_line(e.what()).c_str());
     return kExitBadInput;
   } catch (const NumericalFailure& e) {
-    std::fprintf(stderr, "\nwavesph: run stopped: %s\n", e.what());
+    std::fprintf(stderr, "\nwavesph: run stopped: %s\n", one_line(e.what()).c_str());
     return kExitNumerical;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "wavesph: error: %s\n", e.what());
+    std::fprintf(stderr, "wavesph: error: %s\n", one_line(e.what()).c_str());
     return kExitFailure;
   }
   return kExitFailure;

@@ -56,4 +56,7 @@ class StepObserver {
 // to stop.
 void run_time_loop(Stepper& stepper, Clock& clock, double t_end, StepObserver& observer);
 
+// Times closer to t_end than this are taken as t_end (double rounding of a sum of ~10^6 steps) [s].
+inline double end_time_tolerance(double t_end) { return 1e-12 * (t_end > 1.0 ? t_end : 1.0); }
+
 }  // namespace wavesph

@@ -45,8 +45,21 @@ void install_stop_handlers() {
 }
 
 int resolve_threads(int requested) {
+  // More threads than cores only make OpenMP's barriers spin (the results are the same bits for any
+  // count): 4 × the processors leaves room for a scheduler that reports fewer than the run may use, and
+  // refuses a slip such as --threads 100000, whose thread stacks exhaust the process before it starts.
+  const int limit = 4 * omp_get_num_procs();
+  if (requested < 0 || requested > limit) {
+    throw InputError(fmt::format("--threads: {} is not in [1, {}] (4 × the {} processors)", requested, limit,
+                                 omp_get_num_procs()));
+  }
   if (requested > 0) omp_set_num_threads(requested);
-  return omp_get_max_threads();
+  const int n = omp_get_max_threads();
+  if (n > limit) {
+    throw InputError(fmt::format("OMP_NUM_THREADS: {} threads is more than {} (4 × the {} processors); give "
+                                 "--threads N", n, limit, omp_get_num_procs()));
+  }
+  return n;
 }
 
 namespace {
@@ -498,6 +511,8 @@ RunSummary run_case(const Case& c, const RunOptions& opt) {
 
 RunSummary resume_run(const RunOptions& opt) {
   const fs::path dir(opt.out_dir);
+  RunSummary sum;
+  sum.threads = resolve_threads(opt.threads);
   if (!fs::exists(dir / "case.toml")) {
     throw InputError(fmt::format("{}: no case.toml: not a run directory of `wavesph run`", dir.string()));
   }
@@ -513,10 +528,17 @@ RunSummary resume_run(const RunOptions& opt) {
                                  "[checkpoint] may change between a run and its resumption)",
                                  (dir / "case.toml").string(), ck.path()));
   }
-  Scene scene = build_scene(c);
-  RunSummary sum;
-  sum.threads = resolve_threads(opt.threads);
   const double t_end = opt.end_time.value_or(c.t_end);
+  {
+    Clock at;
+    ck.restore([&](StateVisitor& v) { at.visit_state(v); });
+    if (t_end < at.t - end_time_tolerance(t_end)) {
+      throw InputError(fmt::format("{} = {:g} s is before the time of the checkpoint {} (t = {:.6g} s): a run "
+                                   "cannot go back; resume to a later time", opt.end_time ? "--end-time" : "time.end",
+                                   t_end, ck.path(), at.t));
+    }
+  }
+  Scene scene = build_scene(c);
   auto stepper = make_wcsph_solver(std::move(ck.particles()), scene.sph, scene.grid, scene.piston);
   for (std::uint8_t k : stepper->particles().kind) (k == static_cast<std::uint8_t>(Kind::kFluid) ? sum.n_fluid : sum.n_wall)++;
   scene.n_fluid = sum.n_fluid;

@@ -1,6 +1,7 @@
 #include "io/toml_section.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -201,9 +202,11 @@ void apply_override(toml::table& root, std::string_view assignment) {
     if (bracket != std::string::npos && bracket > 0 && key.back() == ']') {
       const std::string name = key.substr(0, bracket), index_text = key.substr(bracket + 1, key.size() - bracket - 2);
       toml::array* arr = t->get(name) ? t->get(name)->as_array() : nullptr;
+      // An index too large for size_t is past the end like any other.
       std::size_t index = 0;
-      const bool numeric = !index_text.empty() && index_text.find_first_not_of("0123456789") == std::string::npos;
-      if (numeric) index = std::stoul(index_text);
+      const char* end = index_text.data() + index_text.size();
+      const auto [stop, err] = std::from_chars(index_text.data(), end, index);
+      const bool numeric = !index_text.empty() && stop == end && err == std::errc{};
       if (!arr || !numeric || index >= arr->size() || !(*arr)[index].is_table()) {
         throw InputError(fmt::format("{}: '{}' names no table: {} has {} [[{}]] entries (counted from 0)", origin,
                                      path.substr(0, dot), name, arr ? arr->size() : 0, name));
@@ -228,13 +231,24 @@ void apply_override(toml::table& root, std::string_view assignment) {
   try {
     parsed = toml::parse("v = " + value, origin);
   } catch (const toml::parse_error&) {
-    // A bare word (kernel=wendland_c2): take it as a string.
+    // A bare word (kernel=wendland_c2): take it as a string, its quotes, backslashes and control
+    // characters escaped.
     std::string quoted = "\"";
     for (char ch : value) {
-      if (ch == '"' || ch == '\\') quoted += '\\';
-      quoted += ch;
+      if (ch == '"' || ch == '\\') {
+        quoted += '\\';
+        quoted += ch;
+      } else if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f) {
+        quoted += fmt::format("\\u{:04X}", static_cast<unsigned char>(ch));
+      } else {
+        quoted += ch;
+      }
     }
-    parsed = toml::parse("v = " + quoted + "\"", origin);
+    try {
+      parsed = toml::parse("v = " + quoted + "\"", origin);
+    } catch (const toml::parse_error& e) {
+      throw InputError(fmt::format("{}: the value is neither TOML nor a word: {}", origin, e.description()));
+    }
   }
   parsed.get("v")->visit([&](auto&& node) { t->insert_or_assign(key, std::move(node)); });
 }

@@ -30,6 +30,28 @@ one_line
 expect 2 "numerics.cfl: must be in" -- "$exe" check "$src/cases/still_tank.toml" --set numerics.cfl=3
 expect 2 "time.ends?: unknown key" -- "$exe" check "$src/cases/still_tank.toml" --set time.ends=3
 expect 2 "" -- "$exe" run "$work/does_not_exist.toml"
+# Every refusal of the command line is one line prefixed wavesph: (CLI11's own errors too), status 2.
+for args in "run $src/cases/still_tank.toml --threads abc" "run $src/cases/still_tank.toml --bogus" "check" \
+            "check $work/does_not_exist.toml" "resume" "frobnicate"; do
+  expect 2 "^wavesph: error: " -- "$exe" $args
+  one_line
+done
+expect 2 "geometry.fluid\[99999999999999999999\]' names no table" -- "$exe" check "$src/cases/flume.toml" \
+  --set 'geometry.fluid[99999999999999999999].x_min=1'
+one_line
+expect 2 "numerics.kernel: unknown value" -- "$exe" check "$src/cases/still_tank.toml" --set $'numerics.kernel=a\nb'
+one_line
+for t in inf -1 nan 1e400 0; do
+  expect 2 "^wavesph: error: --end-time: must be a finite time > 0" -- "$exe" run "$src/cases/still_tank.toml" \
+    -o "$work/end_time" --end-time $t
+  one_line
+done
+for n in 0 -1; do
+  expect 2 "^wavesph: error: --max-steps: must be ≥ 1" -- "$exe" run "$src/cases/still_tank.toml" -o "$work/end_time" \
+    --max-steps $n
+  one_line
+done
+[ -e "$work/end_time" ] && { echo "FAIL: a refused command line made a run directory"; fail=1; }
 # A wave the particles cannot carry (T = 1 µs: L = 1.6e-12 m) is refused by every sub-command alike, naming
 # file, line and key, before a run directory is made.
 printf 'base = "%s/cases/flume.toml"\n[wavemaker]\nperiod = 1e-6\n' "$src" > "$work/short_wave.toml"
@@ -54,6 +76,10 @@ for f in case.toml log.txt series/diagnostics.csv snapshots/particles.xdmf snaps
   [ -s "$work/run/$f" ] || { echo "FAIL: run directory lacks $f"; fail=1; }
 done
 grep -q "2 threads" "$work/run/log.txt" || { echo "FAIL: thread count not logged"; fail=1; }
+# A run cannot be resumed to a time before its checkpoint.
+expect 2 "^wavesph: error: --end-time = 0.001 s is before the time of the checkpoint .*checkpoint_0*20.h5 \(t = " -- \
+  "$exe" resume "$work/run" --end-time 0.001
+one_line
 head -1 "$work/run/series/diagnostics.csv" | grep -q "^t,step,dt,n_fluid,n_wall,mass,e_kin,e_pot,rho_min,rho_max,n_lost" \
   || { echo "FAIL: diagnostics header"; fail=1; }
 # A flume run writes the paddle and gauge series.

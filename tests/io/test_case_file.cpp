@@ -189,6 +189,8 @@ TEST(CaseFile, OverridesFromTheCommandLine) {
   const Case moved = parse_case(kGood, "good.toml", {"geometry.wall[0].points=[[0.0, 0.6], [0.0, 0.0], [0.7, 0.0], [0.7, 0.6]]"});
   EXPECT_DOUBLE_EQ(moved.walls[0].points[2][0], 0.7);
   expect_refused(error_of(kGood, {"geometry.wall[3].name=x"}), "geometry.wall[3]", "names no table");
+  expect_refused(error_of(kGood, {"geometry.fluid[99999999999999999999].x_min=1"}),
+                 "geometry.fluid[99999999999999999999]", "names no table");  // beyond size_t
   expect_refused(error_of(kGood, {"geometry.wall[0].colour=1"}), "geometry.wall[0].colour", "unknown key");
 }
 
