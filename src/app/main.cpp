@@ -181,6 +181,7 @@ int cmd_analyze(const std::vector<std::string>& dirs, const std::string& out, do
   std::vector<RunAnalysis> runs;
   for (const std::string& d : dirs) runs.push_back(analyze_run(d, opt));  // every run read before any report
   for (const RunAnalysis& r : runs) {
+    for (const std::string& w : r.warnings) std::fprintf(stderr, "wavesph: warning: %s\n", one_line(w).c_str());
     write_run_report(r);
     fmt::print("{}: {} waves from t = {:g} s: F1 mean {:.1f} N/m (max {:.1f}), F2 mean {:.1f} N/m ({} waves); "
                "report in {}/report/summary.md\n",

@@ -43,23 +43,63 @@ constexpr int kFilterWindow = 10, kFilterPasses = 5;  // the reference's filter 
 
 // ---- reading ----------------------------------------------------------------------------------------------
 
-// A series of the run directory with its rows in time order: a row whose t is not after the row kept
-// before it (a resumed run writing part of its series again) supersedes the kept rows from its t on.
-CsvTable read_series(const fs::path& path) {
+double median_interval(const std::vector<double>& t) {
+  std::vector<double> d;
+  for (std::size_t i = 1; i < t.size(); ++i) d.push_back(t[i] - t[i - 1]);
+  if (d.empty()) return kNaN;
+  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
+  return d[d.size() / 2];
+}
+
+// A series of the run directory with its rows in time order. A resumed run that wrote the rows after its
+// checkpoint again (as runs did before `resume` cut the series back to the checkpoint) starts again at
+// the time of a row already there, to the bit (the same steps from the same state): such a row and those
+// after it supersede the rows from that time on. Any other row that is not after the one before, or
+// whose t is not a number, is an InputError naming its line. A gap of more than kGapIntervals sampling
+// intervals (rows lost, or series_interval changed) goes into `warnings`.
+constexpr double kGapIntervals = 5;
+
+CsvTable read_series(const fs::path& path, std::vector<std::string>& warnings) {
   CsvTable csv = read_csv_table(path.string());
   const std::vector<double>& t = csv["t"];
   std::vector<std::size_t> keep;
   for (std::size_t i = 0; i < t.size(); ++i) {
-    if (!std::isfinite(t[i])) throw InputError(fmt::format("{}: row {}: t is not a number", path.string(), i + 1));
-    while (!keep.empty() && t[keep.back()] >= t[i]) keep.pop_back();
+    if (!std::isfinite(t[i])) {
+      throw InputError(fmt::format("{}:{}: t is not a number ({})", path.string(), csv.lines[i], t[i]));
+    }
+    if (!keep.empty() && !(t[i] > t[keep.back()])) {
+      const auto again = std::lower_bound(keep.begin(), keep.end(), t[i],
+                                          [&](std::size_t k, double tq) { return t[k] < tq; });
+      if (again == keep.end() || t[*again] != t[i]) {
+        throw InputError(fmt::format(
+            "{}:{}: t = {:.17g} s is not after the row before (t = {:.17g} s) and repeats the time of no earlier "
+            "row, as a resumed run writing its rows again would: the rows are out of order",
+            path.string(), csv.lines[i], t[i], t[keep.back()]));
+      }
+      keep.erase(again, keep.end());
+    }
     keep.push_back(i);
   }
-  if (keep.size() == t.size()) return csv;
-  for (auto& [name, v] : csv.data) {
-    std::vector<double> w;
-    w.reserve(keep.size());
-    for (std::size_t i : keep) w.push_back(v[i]);
-    v = std::move(w);
+  if (keep.size() != t.size()) {
+    for (auto& [name, v] : csv.data) {
+      std::vector<double> w;
+      w.reserve(keep.size());
+      for (std::size_t i : keep) w.push_back(v[i]);
+      v = std::move(w);
+    }
+    std::vector<std::size_t> lines;
+    for (std::size_t i : keep) lines.push_back(csv.lines[i]);
+    csv.lines = std::move(lines);
+  }
+  const std::vector<double>& kept = csv["t"];
+  const double interval = median_interval(kept);
+  for (std::size_t i = 1; i < kept.size(); ++i) {
+    if (kept[i] - kept[i - 1] > kGapIntervals * interval) {
+      warnings.push_back(fmt::format("{}:{}: no rows from t = {:.6g} s to t = {:.6g} s, a gap of {:.3g} s ({:.3g} "
+                                     "times the series' interval of {:.3g} s)",
+                                     path.string(), csv.lines[i], kept[i - 1], kept[i], kept[i] - kept[i - 1],
+                                     (kept[i] - kept[i - 1]) / interval, interval));
+    }
   }
   return csv;
 }
@@ -79,14 +119,6 @@ double interpolate(const std::vector<double>& t, const std::vector<double>& v, d
   if (it == t.end()) return v.back();
   const std::size_t i = static_cast<std::size_t>(it - t.begin());
   return v[i - 1] + (v[i] - v[i - 1]) * (tq - t[i - 1]) / (t[i] - t[i - 1]);
-}
-
-double median_interval(const std::vector<double>& t) {
-  std::vector<double> d;
-  for (std::size_t i = 1; i < t.size(); ++i) d.push_back(t[i] - t[i - 1]);
-  if (d.empty()) return kNaN;
-  std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());
-  return d[d.size() / 2];
 }
 
 fs::path required_file(const fs::path& dir, const char* name, const char* why) {
@@ -404,6 +436,11 @@ std::string run_markdown(const RunAnalysis& r) {
   s += fmt::format("Force series: {} samples every {:.4g} s, t = {:g} to {:g} s; {} whole waves, {} from t = {:g} s "
                    "in the statistics.\n\n",
                    r.samples, r.dt, r.t_first, r.t_last, r.waves.size(), counted, r.options.t_from);
+  if (!r.warnings.empty()) {
+    s += "## Warnings\n\n";
+    for (const std::string& w : r.warnings) s += fmt::format("- {}\n", w);
+    s += "\n";
+  }
 
   s += "## Horizontal force on the caisson [N/m]\n\n| | waves | mean | std | max | min |\n|---|---|---|---|---|---|\n";
   s += stats_row("F1, control volume", r.cv.f1) + stats_row("F2, control volume", r.cv.f2);
@@ -501,7 +538,9 @@ std::string run_json(const RunAnalysis& r) {
     j.null_field("breakwater");
   }
   j.begin_object("series").field("samples", r.samples).field("dt", r.dt).field("t_first", r.t_first);
-  j.field("t_last", r.t_last).end_object();
+  j.field("t_last", r.t_last).begin_array("warnings");
+  for (const std::string& w : r.warnings) j.item(w);
+  j.end_array().end_object();
   j.begin_object("method").field("t_from", r.options.t_from).field("filter_window", kFilterWindow);
   j.field("filter_passes", kFilterPasses).field("min_prominence", r.options.rule.min_prominence);
   j.field("min_height", r.options.rule.min_height).field("min_separation", r.options.rule.min_separation);
@@ -775,18 +814,18 @@ RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
   r.section = scene.section;
   r.berm_width = scene.berm_width;
 
-  analyze_force(r, read_series(required_file(d / "series", "caisson_force.csv", "the caisson force series")));
+  analyze_force(r, read_series(required_file(d / "series", "caisson_force.csv", "the caisson force series"), r.warnings));
   r.separation_note = "no gauge series (series/gauges.csv)";  // until analyze_gauges finds one
-  if (fs::is_regular_file(d / "series" / "gauges.csv")) analyze_gauges(r, read_series(d / "series" / "gauges.csv"), c);
+  if (fs::is_regular_file(d / "series" / "gauges.csv")) analyze_gauges(r, read_series(d / "series" / "gauges.csv", r.warnings), c);
   if (fs::is_regular_file(d / "series" / "diagnostics.csv")) {
-    const CsvTable diag = read_series(d / "series" / "diagnostics.csv");
+    const CsvTable diag = read_series(d / "series" / "diagnostics.csv", r.warnings);
     if (diag.has("overtopping")) analyze_overtopping(r, diag);
   }
   if (fs::is_regular_file(d / "series" / "caisson_pressure.csv")) {
-    analyze_pressure(r, read_series(d / "series" / "caisson_pressure.csv"));
+    analyze_pressure(r, read_series(d / "series" / "caisson_pressure.csv", r.warnings));
   }
   if (fs::is_regular_file(d / "series" / "caisson_force_variants.csv")) {
-    analyze_variants(r, read_series(d / "series" / "caisson_force_variants.csv"));
+    analyze_variants(r, read_series(d / "series" / "caisson_force_variants.csv", r.warnings));
   }
   r.formulas = breakwater_formulas(r);
   return r;

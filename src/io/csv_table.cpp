@@ -87,6 +87,7 @@ CsvTable read_csv_table(const std::string& path) {
       }
       cols[k]->push_back(v);
     }
+    csv.lines.push_back(line_no);
   }
   if (cols.empty()) throw InputError(fmt::format("{}: no header row", path));
   return csv;

@@ -49,6 +49,23 @@ expect 2 "names the sweep report of several run directories" -- "$exe" analyze "
 expect 2 "given twice" -- "$exe" analyze "$work/run_0.326" "$work/run_0.326/"
 expect 2 "--from: must be ≥ 0" -- "$exe" analyze "$work/run_0.326" --from -1
 
+# Rows out of order are refused naming the line; a resumed run's rewrite (rows that start again at a time
+# already there) supersedes the rows from that time on; a gap is a warning on stderr and in the report.
+cp -r "$work/run_0.326" "$work/order"
+f="$work/order/series/caisson_force.csv"
+awk 'NR == 1002 { held = $0; next } NR == 1003 { print; print held; next } { print }' "$f" > "$f.new" && mv "$f.new" "$f"
+expect 2 "^wavesph: error: .*caisson_force.csv:1003: t = 10 s is not after the row before \(t = 10.01 s\).*out of order" \
+  -- "$exe" analyze "$work/order" --no-plots
+one_line
+{ head -n 2002 "$work/run_0.326/series/caisson_force.csv"; sed -n '1502,$p' "$work/run_0.326/series/caisson_force.csv"; } > "$f"
+expect 0 "order: 11 waves from t = 10 s" -- "$exe" analyze "$work/order" --no-plots  # from 15 s written again
+[ -s "$work/err" ] && { echo "FAIL: warnings about a resumed run's rewrite:"; cat "$work/err"; fail=1; }
+sed '1202,1501d' "$work/run_0.326/series/caisson_force.csv" > "$f"
+expect 0 "wavesph: warning: .*caisson_force.csv:1202: no rows from t = 11.99 s to t = 15 s, a gap of 3.01 s" \
+  -- "$exe" analyze "$work/order" --no-plots
+grep -q "^- .*caisson_force.csv:1202: no rows from t = 11.99 s" "$work/order/report/summary.md" \
+  || { echo "FAIL: the gap is not in summary.md"; fail=1; }
+
 # Without an interpreter the report is still written, with a warning.
 expect 0 "warning: plots skipped: no /nonexistent/python3" -- env WAVESPH_PYTHON=/nonexistent/python3 \
   "$exe" analyze "$work/run_0.326"

@@ -381,6 +381,48 @@ TEST(AnalyzeReport, OneLineErrors) {
   for (const std::string& e : {error_of(missing), error_of(dir, 40)}) EXPECT_EQ(e.find('\n'), std::string::npos);
 }
 
+// The force series of a synthetic run rewritten with the rows `times` (force_cv 150, force_wall 135).
+void write_force_rows(const std::string& dir, const std::vector<double>& times) {
+  CsvSeries f(dir + "/series/caisson_force.csv", {"t", "force_cv", "force_wall"});
+  for (double t : times) f.row({t, force(t, 1), 0.9 * force(t, 1)});
+}
+
+std::vector<double> sample_times(int from, int to) {  // i·kDt for i in [from, to]
+  std::vector<double> t;
+  for (int i = from; i <= to; ++i) t.push_back(i * kDt);
+  return t;
+}
+
+// Only a resumed run's rewrite (rows that start again at a time already there, to the bit) supersedes
+// rows; rows out of order otherwise, or without a time, are refused naming the line; a gap is a warning.
+TEST(AnalyzeReport, RowsOutOfOrderAreRefusedAndGapsReported) {
+  const std::string dir = synthetic_run("order");
+  std::vector<double> t = sample_times(0, 3000);
+  std::swap(t[1500], t[1501]);  // 15.01 s before 15.00 s: line 1503 (the header is line 1) goes back
+  write_force_rows(dir, t);
+  const std::string swapped = error_of(dir);
+  EXPECT_NE(swapped.find("caisson_force.csv:1503: t = 15"), std::string::npos) << swapped;
+  EXPECT_NE(swapped.find("out of order"), std::string::npos) << swapped;
+
+  write_force_rows(dir, sample_times(0, 3000));
+  std::ofstream(dir + "/series/caisson_force.csv", std::ios::app) << "nan,150,135\n30.01,150,135\n";
+  const std::string nan = error_of(dir);
+  EXPECT_NE(nan.find("caisson_force.csv:3003: t is not a number"), std::string::npos) << nan;
+
+  // 3 s without a row, from 12 to 15 s: analysed, with a warning in the report naming the file and line.
+  std::vector<double> gap = sample_times(0, 1200), after = sample_times(1500, 3000);
+  gap.insert(gap.end(), after.begin(), after.end());
+  write_force_rows(dir, gap);
+  const RunAnalysis r = analyze_run(dir, {});
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("caisson_force.csv:1203: no rows from t = 12 s to t = 15 s, a gap of 3 s"),
+            std::string::npos) << r.warnings[0];
+  write_run_report(r);
+  const std::string md = slurp(dir + "/report/summary.md");
+  EXPECT_NE(md.find("## Warnings\n\n- " + r.warnings[0]), std::string::npos) << md;
+  EXPECT_NE(slurp(dir + "/report/summary.json").find("\"warnings\": ["), std::string::npos);
+}
+
 TEST(AnalyzeReport, FormulasAndRegimeBesideTheMaximaWithABreakwater) {
   const std::string dir = synthetic_run("breakwater", 0.326, 0.12, 1.0, "breakwater/case08.toml");
   const RunAnalysis r = analyze_run(dir, {});
