@@ -377,6 +377,8 @@ class RunObserver final : public StepObserver {
   std::string last_checkpoint_;
 };
 
+// A directory holds a run once its case.toml is there: run_case writes it last of the start, so that a
+// start that is refused or fails leaves nothing that blocks the next one.
 void prepare_directory(const fs::path& dir, bool overwrite) {
   std::error_code ec;
   if (fs::exists(dir / "case.toml") && !overwrite) {
@@ -388,6 +390,7 @@ void prepare_directory(const fs::path& dir, bool overwrite) {
     fs::remove_all(dir / "snapshots", ec);
     fs::remove_all(dir / "checkpoints", ec);
     fs::remove(dir / "log.txt", ec);
+    fs::remove(dir / "case.toml", ec);
   }
   for (const char* sub : {"series", "snapshots"}) {
     fs::create_directories(dir / sub, ec);
@@ -488,16 +491,20 @@ std::string physics_of(const Case& c) {
 
 RunSummary run_case(const Case& c, const RunOptions& opt) {
   const fs::path dir(opt.out_dir);
-  Scene scene = build_scene(c);  // geometry errors before anything is written
-  prepare_directory(dir, opt.overwrite);
-  {
-    std::ofstream out(dir / "case.toml");
-    out << resolved_toml(c);
-    if (!out.flush()) throw OutputError(fmt::format("cannot write {}", (dir / "case.toml").string()));
-  }
-  Log log((dir / "log.txt").string(), opt.console);
   RunSummary sum;
-  sum.threads = resolve_threads(opt.threads);
+  sum.threads = resolve_threads(opt.threads);  // the thread count and the geometry refused before anything is written
+  Scene scene = build_scene(c);
+  // A directory this start makes is removed again if the start fails (its case.toml comes last).
+  struct Made {
+    fs::path dir;
+    bool keep = false;
+    ~Made() {
+      std::error_code ec;
+      if (!keep && !dir.empty()) fs::remove_all(dir, ec);
+    }
+  } made{fs::exists(dir) ? fs::path() : dir};
+  prepare_directory(dir, opt.overwrite);
+  Log log((dir / "log.txt").string(), opt.console);
   sum.n_fluid = scene.n_fluid;
   sum.n_wall = scene.n_wall;
   const double t_end = opt.end_time.value_or(c.t_end);
@@ -506,6 +513,12 @@ RunSummary run_case(const Case& c, const RunOptions& opt) {
   RunObserver obs(c, scene, *stepper, dir, log, opt.console, t_end, opt.max_steps, false);
   obs.start(sum.clock);
   obs.output(sum.clock, false);  // the initial state
+  {
+    std::ofstream out(dir / "case.toml");
+    out << resolved_toml(c);
+    if (!out.flush()) throw OutputError(fmt::format("cannot write {}", (dir / "case.toml").string()));
+  }
+  made.keep = true;
   return drive(scene, *stepper, obs, log, sum, t_end, dir);
 }
 

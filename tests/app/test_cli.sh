@@ -52,6 +52,22 @@ for n in 0 -1; do
   one_line
 done
 [ -e "$work/end_time" ] && { echo "FAIL: a refused command line made a run directory"; fail=1; }
+# A thread count beyond 4 × the processors is refused before a run directory is made (100000 crashed).
+for n in 100000 -1; do
+  expect 2 "^wavesph: error: --threads: $n is not in \[1, [0-9]+\]" -- "$exe" run "$src/cases/still_tank.toml" \
+    -o "$work/threads" --threads $n
+  one_line
+done
+expect 2 "^wavesph: error: OMP_NUM_THREADS: 100000 threads" -- env OMP_NUM_THREADS=100000 "$exe" run \
+  "$src/cases/still_tank.toml" -o "$work/threads"
+[ -e "$work/threads" ] && { echo "FAIL: a refused thread count made a run directory"; fail=1; }
+expect 0 "results in" -- "$exe" run "$src/cases/still_tank.toml" -o "$work/threads" --threads 1 --max-steps 1
+# A start that fails (here: log.txt cannot be opened) leaves no case.toml, so the rerun is not blocked.
+mkdir -p "$work/failed_start/log.txt"
+expect 1 "cannot open .*log.txt" -- "$exe" run "$src/cases/still_tank.toml" -o "$work/failed_start" --max-steps 1
+[ -e "$work/failed_start/case.toml" ] && { echo "FAIL: a failed start left case.toml"; fail=1; }
+rmdir "$work/failed_start/log.txt"
+expect 0 "results in" -- "$exe" run "$src/cases/still_tank.toml" -o "$work/failed_start" --max-steps 1
 # A wave the particles cannot carry (T = 1 µs: L = 1.6e-12 m) is refused by every sub-command alike, naming
 # file, line and key, before a run directory is made.
 printf 'base = "%s/cases/flume.toml"\n[wavemaker]\nperiod = 1e-6\n' "$src" > "$work/short_wave.toml"
