@@ -34,6 +34,14 @@ void Particles::permute(std::span<const std::uint32_t> perm) {
   });
 }
 
+std::size_t Particles::bytes_per_particle() {
+  std::size_t bytes = sizeof(double) + sizeof(std::uint32_t) + sizeof(std::uint8_t);  // the permute buffers
+  Particles().for_each_field([&](std::string_view, const auto& f, unsigned) {
+    bytes += sizeof(typename std::decay_t<decltype(f)>::value_type);
+  });
+  return bytes;
+}
+
 std::size_t Particles::push(Kind k, double x_, double z_, double mass, double density) {
   const std::size_t i = size();
   resize(i + 1);

@@ -60,6 +60,8 @@ struct Particles {
   std::vector<double> ax_caisson;  // x-acceleration from the caisson's wall particles (scenes with one) [m/s^2]
 
   std::size_t size() const { return id.size(); }
+  // The bytes the store holds per particle: every field of the list and the permute buffers [B].
+  static std::size_t bytes_per_particle();
 
   // The single field list. `visit(name, vector, flags)`.
   template <class Visit>

@@ -47,6 +47,7 @@ void read_fluid(TomlSection sec, Case& c) {
 void read_resolution(TomlSection sec, Case& c) {
   c.sph.dx = sec.real("dx");
   sec.check(c.sph.dx > 0, "dx", "must be > 0 [m]");
+  c.dx_where = sec.where("dx");
   c.h_coefficient = sec.real("h_coefficient", 0.92);
   sec.check(c.h_coefficient >= 0.5 && c.h_coefficient <= 2.0, "h_coefficient",
             "must be in [0.5, 2] (h = c_h·√(dx² + dz²))");

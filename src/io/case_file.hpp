@@ -97,6 +97,7 @@ struct Case {
   SphParams sph;            // c0, depth and z_swl are filled in by the geometry builder
   double h_coefficient = 0.92;  // c_h [-]
   double wall_spacing = 0;  // Δb [m]
+  std::string dx_where;     // "FILE:LINE:COL" of resolution.dx, for the errors it causes
   double gravity = 9.81;    // |g| [m/s^2]
   std::vector<WallSpec> walls;
   std::vector<FluidSpec> fluids;

@@ -1,8 +1,14 @@
 #include "io/geometry.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <limits>
+#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 
@@ -35,6 +41,80 @@ struct Box {
     z_hi = std::max(z_hi, p[1]);
   }
 };
+
+// The box of a fluid region; a below_level region's is the walls' box below its level.
+Box region_box(const FluidSpec& f, const Box& walls) {
+  Box b;
+  switch (f.shape) {
+    case FluidSpec::Shape::kRectangle:
+      b.add(f.min);
+      b.add(f.max);
+      break;
+    case FluidSpec::Shape::kPolygon:
+      for (const Point& p : f.points) b.add(p);
+      break;
+    case FluidSpec::Shape::kBelowLevel:
+      b = walls;
+      b.x_lo = std::max(b.x_lo, f.x_min);
+      b.x_hi = std::min(b.x_hi, f.x_max);
+      b.z_hi = f.level;
+      break;
+  }
+  return b;
+}
+
+// MemAvailable of /proc/meminfo, else the free physical pages [B]; nullopt if neither is known.
+std::optional<double> available_memory() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kib = 0;
+  while (in >> key >> kib) {
+    if (key == "MemAvailable:") return kib * 1024.0;
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  const long pages = sysconf(_SC_AVPHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  if (pages > 0 && page > 0) return static_cast<double>(pages) * static_cast<double>(page);
+  return std::nullopt;
+}
+
+// Refuses, before any particle is made, a dx that would make more particles than a particle id (32 bits)
+// can number or than the machine's memory holds. The count is an estimate from above: each fluid
+// region's area over dx² (a below_level region's box within the walls) and the walls' length over Δb.
+// The memory is that of the particle store alone (Particles::bytes_per_particle), the least a run needs.
+void check_particle_count(const Case& c, const Box& walls) {
+  const double dx = c.sph.dx;
+  double n = 0;
+  for (const FluidSpec& f : c.fluids) {
+    double area = 0;
+    if (f.shape == FluidSpec::Shape::kPolygon) {
+      for (std::size_t i = 0; i + 1 < f.points.size(); ++i) {  // the shoelace formula (closed: last = first)
+        area += f.points[i][0] * f.points[i + 1][1] - f.points[i + 1][0] * f.points[i][1];
+      }
+      area = 0.5 * std::abs(area);
+    } else {
+      const Box b = region_box(f, walls);
+      area = std::max(0.0, b.x_hi - b.x_lo) * std::max(0.0, b.z_hi - b.z_lo);
+    }
+    n += area / (dx * dx);
+  }
+  for (const WallSpec& w : c.walls) {
+    for (std::size_t k = 0; k + 1 < w.points.size(); ++k) {
+      n += std::hypot(w.points[k + 1][0] - w.points[k][0], w.points[k + 1][1] - w.points[k][1]) / c.wall_spacing + 1;
+    }
+  }
+  constexpr double kMaxId = std::numeric_limits<std::uint32_t>::max();
+  if (n > kMaxId) {
+    throw InputError(fmt::format("{}: resolution.dx: {:g} m makes about {:.3g} particles, more than the {:.0f} that "
+                                 "a particle id (32 bits) can number", c.dx_where, dx, n, kMaxId));
+  }
+  const double bytes = n * static_cast<double>(Particles::bytes_per_particle());
+  const std::optional<double> available = available_memory();
+  if (available && bytes > *available) {
+    throw InputError(fmt::format("{}: resolution.dx: {:g} m makes about {:.3g} particles, which need at least "
+                                 "{:.3g} GB ({} B each), more than the {:.3g} GB of memory available", c.dx_where, dx,
+                                 n, bytes / 1e9, Particles::bytes_per_particle(), *available / 1e9));
+  }
+}
 
 void add_wall(Particles& s, const WallSpec& w, Kind kind, double db_target, double mass, double rho0) {
   // Points along the polyline: every vertex, and each segment cut into pieces of about Δb.
@@ -143,6 +223,7 @@ Scene build_scene(const Case& c) {
   for (const WallSpec& w : c.walls) {
     for (const Point& p : w.points) walls_box.add(p);
   }
+  check_particle_count(c, walls_box);
   const double dx = c.sph.dx;
   const double z_bed = c.z_bed();
   const double z_swl = c.z_swl();
@@ -159,26 +240,11 @@ Scene build_scene(const Case& c) {
   const double tol = 1e-9 * dx;
   std::vector<Point> placed;
   for (const FluidSpec& f : c.fluids) {
-    Box b;
-    switch (f.shape) {
-      case FluidSpec::Shape::kRectangle:
-        b.add(f.min);
-        b.add(f.max);
-        break;
-      case FluidSpec::Shape::kPolygon:
-        for (const Point& p : f.points) b.add(p);
-        break;
-      case FluidSpec::Shape::kBelowLevel:
-        if (f.level > walls_box.z_hi + tol) {
-          throw InputError(fmt::format("{}: {}.level: {} m is above the top of the walls ({} m): the fluid "
-                                       "would lie outside the walls", f.where, f.path, f.level, walls_box.z_hi));
-        }
-        b = walls_box;
-        b.x_lo = std::max(b.x_lo, f.x_min);
-        b.x_hi = std::min(b.x_hi, f.x_max);
-        b.z_hi = f.level;
-        break;
+    if (f.shape == FluidSpec::Shape::kBelowLevel && f.level > walls_box.z_hi + tol) {
+      throw InputError(fmt::format("{}: {}.level: {} m is above the top of the walls ({} m): the fluid would lie "
+                                   "outside the walls", f.where, f.path, f.level, walls_box.z_hi));
     }
+    const Box b = region_box(f, walls_box);
     if (b.x_lo < walls_box.x_lo - tol || b.x_hi > walls_box.x_hi + tol || b.z_lo < walls_box.z_lo - tol ||
         b.z_hi > walls_box.z_hi + tol) {
       throw InputError(fmt::format("{}: {}: the fluid region [{}, {}] x [{}, {}] m lies outside the walls "

@@ -40,10 +40,13 @@ std::string TomlSection::location(const toml::source_region& src) const {
 
 std::string TomlSection::where() const { return location(table_.source()); }
 
-void TomlSection::fail(std::string_view key, std::string_view reason) const {
+std::string TomlSection::where(std::string_view key) const {
   const toml::node* n = table_.get(key);
-  const std::string loc = location(n ? n->source() : table_.source());
-  throw InputError(fmt::format("{}: {}: {}", loc, full(key), reason));
+  return location(n ? n->source() : table_.source());
+}
+
+void TomlSection::fail(std::string_view key, std::string_view reason) const {
+  throw InputError(fmt::format("{}: {}: {}", where(key), full(key), reason));
 }
 
 toml::node* TomlSection::lookup(std::string_view key, bool required) {

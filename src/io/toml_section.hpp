@@ -51,6 +51,8 @@ class TomlSection {
   }
   // Location of this table: "FILE:LINE" (or "FILE" when TOML gives no line).
   std::string where() const;
+  // Location of `key` (of the table when the key is absent), as errors name it.
+  std::string where(std::string_view key) const;
   const std::string& path() const { return path_; }
 
  private:

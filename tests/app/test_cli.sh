@@ -85,6 +85,18 @@ for cmd in check formulas "run -o $work/over_crest"; do
   one_line
 done
 [ -e "$work/over_crest" ] && { echo "FAIL: a refused case made a run directory"; fail=1; }
+# A dx that makes more particles than a 32-bit id numbers, or than the memory holds (3e9 particles of
+# about 280 B), is refused from the estimate before any particle is made (they died with std::bad_alloc).
+printf 'base = "%s/cases/flume.toml"\n[resolution]\ndx = 1e-5\n' "$src" > "$work/tiny_dx.toml"
+expect 2 "^wavesph: error: .*tiny_dx.toml:3:[0-9]+: resolution.dx: 1e-05 m makes about 2.77e\+10 particles, more than the 4294967295" \
+  -- "$exe" check "$work/tiny_dx.toml"
+one_line
+for cmd in check "run -o $work/tiny_dx"; do
+  expect 2 "^wavesph: error: --set resolution.dx=3e-5: resolution.dx: .* about 3.08e\+09 particles, which need at least [0-9]+ GB" \
+    -- "$exe" $cmd "$src/cases/flume.toml" --set resolution.dx=3e-5
+  one_line
+done
+[ -e "$work/tiny_dx" ] && { echo "FAIL: a refused dx made a run directory"; fail=1; }
 # A short run: the run directory and its files; --threads is logged.
 expect 0 "results in" -- "$exe" run "$src/cases/dam_break.toml" -o "$work/run" --threads 2 --max-steps 20 \
   --set resolution.dx=5e-3

@@ -108,6 +108,8 @@ TEST(CaseFile, WrongTypeIsRefused) {
 TEST(CaseFile, OutOfRangeAndUnphysicalValuesAreRefused) {
   expect_refused(error_of(edit("dx = 0.01", "dx = -0.01")), "resolution.dx", "must be > 0", 2);
   expect_refused(error_of(edit("dx = 0.01", "dx = 0")), "resolution.dx", "must be > 0");
+  // 1.5e11 particles, more than a 32-bit id numbers: refused before any is made.
+  expect_refused(error_of(edit("dx = 0.01", "dx = 1e-6")), "resolution.dx", "more than the 4294967295", 2);
   expect_refused(error_of(edit("[[geometry.wall]]", "[numerics]\ncfl = 1.5\n[[geometry.wall]]")), "numerics.cfl",
                  "must be in (0, 1]");
   expect_refused(error_of(edit("end = 1.0", "end = -2")), "time.end", "must be > 0");
