@@ -74,7 +74,7 @@ if [[ -n ${WAVESPH:-} ]]; then
   exe=$(command -v -- "$WAVESPH") && exe=$(realpath -- "$exe") || bad "WAVESPH=$WAVESPH: no such program"
 else
   exe=$repo/build/release/wavesph
-  "$repo/scripts/build.sh" release >/dev/null || exit 1
+  "$repo/scripts/build.sh" release wavesph >/dev/null || exit 1
 fi
 cd "$repo"
 

@@ -112,8 +112,8 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   fmt::print("time.end        {:g} s → about {:.0f} steps, {:.3g} particle-steps ({} force evaluations each)\n",
              c.t_end, steps, steps * (sc.n_fluid + sc.n_wall), evals);
   // A rough guide, not a promise: the rate per thread measured on this project's 2-core machine once the
-  // particles have left the initial lattice (bench/throughput --warmup, session 5, 2 threads: the flume
-  // at H/6 3.1·10⁶, the dam break 3.5·10⁶); the run prints its own rate and ETA.
+  // particles have left the initial lattice (notes/performance.md, the wavesph_throughput --warmup table:
+  // the dam break 1.85·10⁶ on one thread, 3.46·10⁶ on two); the run prints its own rate and ETA.
   constexpr double kRatePerThread = 1.6e6;  // [particle-steps/s per thread]
   // The kernel gradient correction's own pass costs about 1.5 times the time per step (the same
   // measurement: the dam break 3.5·10⁶ without, 2.2·10⁶ with it), in proportion to the fluid it covers.
@@ -123,8 +123,12 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   }
   const double rate = kRatePerThread / (1.0 + 0.5 * static_cast<double>(n_corrected) / sc.particles.size());
   const int threads = resolve_threads(0);
-  fmt::print("wall time       about {} on {} threads (at ~{:.2g} particle-steps/s per thread)\n",
-             Progress::format_duration(steps * (sc.n_fluid + sc.n_wall) / (rate * threads)), threads, rate);
+  const std::string measured = "as measured on a 2-core machine, notes/performance.md";
+  fmt::print("wall time       about {} on {} threads, a rough guide at {:.2g} particle-steps/s per thread ({}); "
+             "the run prints its own rate\n",
+             Progress::format_duration(steps * (sc.n_fluid + sc.n_wall) / (rate * threads)), threads, rate,
+             n_corrected ? fmt::format("{:.2g} {}, less the kernel correction's pass", kRatePerThread, measured)
+                         : measured);
   fmt::print("domain          [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m, {} x {} cells of {:.4g} m\n", sc.grid.x_lo,
              sc.grid.x_hi, sc.grid.z_lo, sc.grid.z_hi, sc.grid.nx, sc.grid.nz, sc.grid.cell);
   if (sc.caisson) {
@@ -183,9 +187,10 @@ int cmd_analyze(const std::vector<std::string>& dirs, const std::string& out, do
   for (const RunAnalysis& r : runs) {
     for (const std::string& w : r.warnings) std::fprintf(stderr, "wavesph: warning: %s\n", one_line(w).c_str());
     write_run_report(r);
-    fmt::print("{}: {} waves from t = {:g} s: F1 mean {:.1f} N/m (max {:.1f}), F2 mean {:.1f} N/m ({} waves); "
-               "report in {}/report/summary.md\n",
-               r.dir, r.cv.f1.count, t_from, r.cv.f1.mean, r.cv.f1.max, r.cv.f2.mean, r.cv.f2.count, r.dir);
+    const std::string f2 = r.cv.f2.count ? fmt::format("F2 mean {:.1f} N/m ({} waves)", r.cv.f2.mean, r.cv.f2.count)
+                                         : std::string("no second peak (F2) found in any wave");
+    fmt::print("{}: {} waves from t = {:g} s: F1 mean {:.1f} N/m (max {:.1f}), {}; report in {}/report/summary.md\n",
+               r.dir, r.cv.f1.count, t_from, r.cv.f1.mean, r.cv.f1.max, f2, r.dir);
   }
   std::string sweep_dir;
   if (runs.size() > 1) {

@@ -9,11 +9,11 @@ exe=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 fail=0
 . "$(dirname "$0")/expect.sh"
-synthetic_force() {  # DIR: 25 s of the caisson force, and a pressure on three elements 0.1 m high
-  awk -v out="$1/series" 'BEGIN { T = 1.3; force = out "/caisson_force.csv"; pressure = out "/caisson_pressure.csv"
+synthetic_force() {  # DIR [F2]: 25 s of the caisson force (fall-back F2 [N/m], default 400), and a pressure on three elements 0.1 m high
+  awk -v out="$1/series" -v f2="${2:-400}" 'BEGIN { T = 1.3; force = out "/caisson_force.csv"; pressure = out "/caisson_pressure.csv"
     print "t,force_cv,force_wall" > force; print "t,p@0.23100,p@0.33100,p@0.43100" > pressure
     for (i = 0; i <= 2500; i++) { t = i * 0.01; f = 150
-      for (k = 0; k <= 20; k++) { a = (t - k * T - 0.30) / 0.05; b = (t - k * T - 0.75) / 0.12; f += 800 * exp(-a * a) + 400 * exp(-b * b) }
+      for (k = 0; k <= 20; k++) { a = (t - k * T - 0.30) / 0.05; b = (t - k * T - 0.75) / 0.12; f += 800 * exp(-a * a) + f2 * exp(-b * b) }
       printf "%.2f,%.6f,%.6f\n", t, f, 0.9 * f > force; printf "%.2f,%.6f,%.6f,%.6f\n", t, 5 * f, 3 * f, 2 * f > pressure } }'
 }
 
@@ -48,6 +48,12 @@ one_line
 expect 2 "names the sweep report of several run directories" -- "$exe" analyze "$work/run_0.326" -o "$work/x"
 expect 2 "given twice" -- "$exe" analyze "$work/run_0.326" "$work/run_0.326/"
 expect 2 "--from: must be ≥ 0" -- "$exe" analyze "$work/run_0.326" --from -1
+
+# Waves without a second peak: the last line says so (not "F2 mean nan N/m (0 waves)").
+cp -r "$work/run_0.326" "$work/single"
+synthetic_force "$work/single" 0
+expect 0 "single: [0-9]+ waves from t = 10 s: F1 mean [0-9.]+ N/m \(max [0-9.]+\), no second peak \(F2\) found in any wave; report in" \
+  -- "$exe" analyze "$work/single" --no-plots
 
 # Rows out of order are refused naming the line; a resumed run's rewrite (rows that start again at a time
 # already there) supersedes the rows from that time on; a gap is a warning on stderr and in the report.
