@@ -51,12 +51,12 @@ double median_interval(const std::vector<double>& t) {
   return d[d.size() / 2];
 }
 
-// A series of the run directory with its rows in time order. A resumed run that wrote the rows after its
-// checkpoint again (as runs did before `resume` cut the series back to the checkpoint) starts again at
-// the time of a row already there, to the bit (the same steps from the same state): such a row and those
-// after it supersede the rows from that time on. Any other row that is not after the one before, or
-// whose t is not a number, is an InputError naming its line. A gap of more than kGapIntervals sampling
-// intervals (rows lost, or series_interval changed) goes into `warnings`.
+// A series of the run directory with its rows in time order. A series that a resumed run continued without cutting
+// it back to the checkpoint (`resume` cuts it back; a series appended to by other means may not be) holds the rows
+// after the checkpoint twice: the second time they start again at the time of a row already there, to the bit (the
+// same steps from the same state), and supersede the rows from that time on. Any other row that is not after the
+// one before, or whose t is not a number, is an InputError naming its line. A gap of more than kGapIntervals
+// sampling intervals (rows lost, or series_interval changed) goes into `warnings`.
 constexpr double kGapIntervals = 5;
 
 CsvTable read_series(const fs::path& path, std::vector<std::string>& warnings) {

@@ -11,11 +11,10 @@
 //   DIR/series/gauges.csv          t, η [m] per gauge                                        (optional)
 //   DIR/series/diagnostics.csv     its column `overtopping`, cumulative [m²/m]             (optional)
 //   DIR/series/caisson_force_variants.csv  t, force_cv of other control volumes         (optional)
-// A row whose t repeats the time of an earlier row to the bit starts the rows a resumed run wrote again
-// (runs did before `resume` cut the series back to the checkpoint): they supersede the rows from that
-// time on. Any other row that is not after the one before, or whose t is not a number, is an InputError
-// naming the file and line; a gap in a series (more than 5 sampling intervals without a row) is a warning
-// in the report and on stderr.
+// A row whose t repeats the time of an earlier row to the bit starts the rows of a resumed run written again (in a
+// series not cut back to the checkpoint): they supersede the rows from that time on. Any other row that is not
+// after the one before, or whose t is not a number, is an InputError naming the file and line; a gap in a series
+// (more than 5 sampling intervals without a row) is a warning in the report and on stderr.
 //
 // Writes DIR/report/ (replacing an earlier report):
 //   summary.md, summary.json       the statistics, the heights, the overtopping, the pressure profile at

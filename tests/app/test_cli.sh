@@ -54,7 +54,8 @@ for n in 0 -1; do
   one_line
 done
 [ -e "$work/end_time" ] && { echo "FAIL: a refused command line made a run directory"; fail=1; }
-# A thread count beyond 4 × the processors is refused before a run directory is made (100000 crashed).
+# A thread count beyond 4 × the processors is refused before a run directory is made (100000
+# threads exhaust the process).
 for n in 100000 -1; do
   expect 2 "^wavesph: error: --threads: $n is not in \[1, [0-9]+\]" -- "$exe" run "$src/cases/still_tank.toml" \
     -o "$work/threads" --threads $n
@@ -88,7 +89,7 @@ for cmd in check formulas "run -o $work/over_crest"; do
 done
 [ -e "$work/over_crest" ] && { echo "FAIL: a refused case made a run directory"; fail=1; }
 # A dx that makes more particles than a 32-bit id numbers, or than the memory holds (3e9 particles of
-# about 280 B), is refused from the estimate before any particle is made (they died with std::bad_alloc).
+# about 280 B), is refused from the estimate before any particle is made (not by std::bad_alloc).
 printf 'base = "%s/cases/flume.toml"\n[resolution]\ndx = 1e-5\n' "$src" > "$work/tiny_dx.toml"
 expect 2 "^wavesph: error: .*tiny_dx.toml:3:[0-9]+: resolution.dx: 1e-05 m makes about 2.77e\+10 particles, more than the 4294967295" \
   -- "$exe" check "$work/tiny_dx.toml"
