@@ -814,9 +814,12 @@ RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
   r.section = scene.section;
   r.berm_width = scene.berm_width;
 
-  analyze_force(r, read_series(required_file(d / "series", "caisson_force.csv", "the caisson force series"), r.warnings));
+  const fs::path force = required_file(d / "series", "caisson_force.csv", "the caisson force series");
+  analyze_force(r, read_series(force, r.warnings));
   r.separation_note = "no gauge series (series/gauges.csv)";  // until analyze_gauges finds one
-  if (fs::is_regular_file(d / "series" / "gauges.csv")) analyze_gauges(r, read_series(d / "series" / "gauges.csv", r.warnings), c);
+  if (fs::is_regular_file(d / "series" / "gauges.csv")) {
+    analyze_gauges(r, read_series(d / "series" / "gauges.csv", r.warnings), c);
+  }
   if (fs::is_regular_file(d / "series" / "diagnostics.csv")) {
     const CsvTable diag = read_series(d / "series" / "diagnostics.csv", r.warnings);
     if (diag.has("overtopping")) analyze_overtopping(r, diag);
