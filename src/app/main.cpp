@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Run a case (without CASE: the built-in dam-break demonstration)");
   run->add_option("CASE", case_path, "Case file (TOML)")->check(CLI::ExistingFile);
   run->add_option("-o,--output", out_dir, "Run directory (default: runs/<case name>)");
-  run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or the cores available)");
+  run->add_option("--threads", threads, "OpenMP threads, at most 4 × the processors (default: OMP_NUM_THREADS or the cores available)");
   run->add_option("--end-time", end_time, "Run to this simulated time [s] instead of time.end");
   run->add_option("--max-steps", max_steps, "Stop after this many steps");
   run->add_option("--set", sets, "Override a case key: section.key=value (repeatable)")->take_all();
@@ -250,7 +250,7 @@ int main(int argc, char** argv) {
   CLI::App* resume = app.add_subcommand("resume", "Continue a run from the newest valid checkpoint in DIR/checkpoints");
   resume->add_option("DIR", resume_dir, "Run directory (of `wavesph run`)")->required()->check(CLI::ExistingDirectory);
   resume->add_option("--end-time", end_time, "Run to this simulated time [s] instead of time.end");
-  resume->add_option("--threads", threads, "OpenMP threads (any count: the result is the same bits)");
+  resume->add_option("--threads", threads, "OpenMP threads, at most 4 × the processors (any count: the result is the same bits)");
   resume->add_option("--max-steps", max_steps, "Stop after this many more steps");
 
   std::vector<std::string> run_dirs;
