@@ -41,32 +41,45 @@ int finished(const RunSummary& sum, const std::string& dir) {
   return kExitOk;
 }
 
-int cmd_run(const std::string& path, std::string out, int threads, std::optional<double> end_time,
-            std::optional<std::uint64_t> max_steps, const std::vector<std::string>& sets, bool overwrite) {
-  const Case c = read_case_arg(path, sets);
-  if (end_time && !(*end_time > 0)) throw InputError("--end-time: must be > 0 [s]");
-  if (threads < 0) throw InputError("--threads: must be ≥ 1");
+// The options of `run` and `resume`, checked (the thread count is checked by resolve_threads).
+RunOptions run_options(int threads, std::optional<double> end_time, std::optional<std::int64_t> max_steps) {
+  if (end_time && !(std::isfinite(*end_time) && *end_time > 0)) {
+    throw InputError(fmt::format("--end-time: must be a finite time > 0 [s], not {}", *end_time));
+  }
+  if (max_steps && *max_steps < 1) {
+    throw InputError(fmt::format("--max-steps: must be ≥ 1 (the steps to take), not {}", *max_steps));
+  }
   RunOptions opt;
-  opt.out_dir = out.empty() ? "runs/" + c.name : out;
   opt.threads = threads;
   opt.end_time = end_time;
-  opt.max_steps = max_steps;
+  if (max_steps) opt.max_steps = static_cast<std::uint64_t>(*max_steps);
+  return opt;
+}
+
+int cmd_run(const std::string& path, std::string out, int threads, std::optional<double> end_time,
+            std::optional<std::int64_t> max_steps, const std::vector<std::string>& sets, bool overwrite) {
+  RunOptions opt = run_options(threads, end_time, max_steps);
+  const Case c = read_case_arg(path, sets);
+  opt.out_dir = out.empty() ? "runs/" + c.name : out;
   opt.overwrite = overwrite || path.empty();  // the demo may be re-run
   install_stop_handlers();
   return finished(run_case(c, opt), opt.out_dir);
 }
 
 int cmd_resume(const std::string& dir, int threads, std::optional<double> end_time,
-               std::optional<std::uint64_t> max_steps) {
-  if (end_time && !(*end_time > 0)) throw InputError("--end-time: must be > 0 [s]");
-  if (threads < 0) throw InputError("--threads: must be ≥ 1");
-  RunOptions opt;
+               std::optional<std::int64_t> max_steps) {
+  RunOptions opt = run_options(threads, end_time, max_steps);
   opt.out_dir = dir;
-  opt.threads = threads;
-  opt.end_time = end_time;
-  opt.max_steps = max_steps;
   install_stop_handlers();
   return finished(resume_run(opt), dir);
+}
+
+// One line: a message's line breaks (a --set value or a file's cell may hold one) shown as "\n".
+std::string one_line(std::string m) {
+  for (std::size_t at = m.find_first_of("\r\n"); at != std::string::npos; at = m.find_first_of("\r\n", at + 2)) {
+    m.replace(at, 1, m[at] == '\n' ? "\\n" : "\\r");
+  }
+  return m;
 }
 
 int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
@@ -99,8 +112,8 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   fmt::print("time.end        {:g} s → about {:.0f} steps, {:.3g} particle-steps ({} force evaluations each)\n",
              c.t_end, steps, steps * (sc.n_fluid + sc.n_wall), evals);
   // A rough guide, not a promise: the rate per thread measured on this project's 2-core machine once the
-  // particles have left the initial lattice (bench/throughput --warmup, session 5, 2 threads: the flume
-  // at H/6 3.1·10⁶, the dam break 3.5·10⁶); the run prints its own rate and ETA.
+  // particles have left the initial lattice (notes/performance.md, the wavesph_throughput --warmup table:
+  // the dam break 1.85·10⁶ on one thread, 3.46·10⁶ on two); the run prints its own rate and ETA.
   constexpr double kRatePerThread = 1.6e6;  // [particle-steps/s per thread]
   // The kernel gradient correction's own pass costs about 1.5 times the time per step (the same
   // measurement: the dam break 3.5·10⁶ without, 2.2·10⁶ with it), in proportion to the fluid it covers.
@@ -110,8 +123,12 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   }
   const double rate = kRatePerThread / (1.0 + 0.5 * static_cast<double>(n_corrected) / sc.particles.size());
   const int threads = resolve_threads(0);
-  fmt::print("wall time       about {} on {} threads (at ~{:.2g} particle-steps/s per thread)\n",
-             Progress::format_duration(steps * (sc.n_fluid + sc.n_wall) / (rate * threads)), threads, rate);
+  const std::string measured = "as measured on a 2-core machine, notes/performance.md";
+  fmt::print("wall time       about {} on {} threads, a rough guide at {:.2g} particle-steps/s per thread ({}); "
+             "the run prints its own rate\n",
+             Progress::format_duration(steps * (sc.n_fluid + sc.n_wall) / (rate * threads)), threads, rate,
+             n_corrected ? fmt::format("{:.2g} {}, less the kernel correction's pass", kRatePerThread, measured)
+                         : measured);
   fmt::print("domain          [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m, {} x {} cells of {:.4g} m\n", sc.grid.x_lo,
              sc.grid.x_hi, sc.grid.z_lo, sc.grid.z_hi, sc.grid.nx, sc.grid.nz, sc.grid.cell);
   if (sc.caisson) {
@@ -168,10 +185,12 @@ int cmd_analyze(const std::vector<std::string>& dirs, const std::string& out, do
   std::vector<RunAnalysis> runs;
   for (const std::string& d : dirs) runs.push_back(analyze_run(d, opt));  // every run read before any report
   for (const RunAnalysis& r : runs) {
+    for (const std::string& w : r.warnings) std::fprintf(stderr, "wavesph: warning: %s\n", one_line(w).c_str());
     write_run_report(r);
-    fmt::print("{}: {} waves from t = {:g} s: F1 mean {:.1f} N/m (max {:.1f}), F2 mean {:.1f} N/m ({} waves); "
-               "report in {}/report/summary.md\n",
-               r.dir, r.cv.f1.count, t_from, r.cv.f1.mean, r.cv.f1.max, r.cv.f2.mean, r.cv.f2.count, r.dir);
+    const std::string f2 = r.cv.f2.count ? fmt::format("F2 mean {:.1f} N/m ({} waves)", r.cv.f2.mean, r.cv.f2.count)
+                                         : std::string("no second peak (F2) found in any wave");
+    fmt::print("{}: {} waves from t = {:g} s: F1 mean {:.1f} N/m (max {:.1f}), {}; report in {}/report/summary.md\n",
+               r.dir, r.cv.f1.count, t_from, r.cv.f1.mean, r.cv.f1.max, f2, r.dir);
   }
   std::string sweep_dir;
   if (runs.size() > 1) {
@@ -198,14 +217,14 @@ int main(int argc, char** argv) {
   std::string case_path, out_dir;
   int threads = 0;
   std::optional<double> end_time;
-  std::optional<std::uint64_t> max_steps;
+  std::optional<std::int64_t> max_steps;  // signed, so that -1 is refused rather than wrapped round
   std::vector<std::string> sets;
   bool overwrite = false;
 
   CLI::App* run = app.add_subcommand("run", "Run a case (without CASE: the built-in dam-break demonstration)");
   run->add_option("CASE", case_path, "Case file (TOML)")->check(CLI::ExistingFile);
   run->add_option("-o,--output", out_dir, "Run directory (default: runs/<case name>)");
-  run->add_option("--threads", threads, "OpenMP threads (default: OMP_NUM_THREADS or the cores available)");
+  run->add_option("--threads", threads, "OpenMP threads, at most 4 × the processors (default: OMP_NUM_THREADS or the cores available)");
   run->add_option("--end-time", end_time, "Run to this simulated time [s] instead of time.end");
   run->add_option("--max-steps", max_steps, "Stop after this many steps");
   run->add_option("--set", sets, "Override a case key: section.key=value (repeatable)")->take_all();
@@ -231,7 +250,7 @@ int main(int argc, char** argv) {
   CLI::App* resume = app.add_subcommand("resume", "Continue a run from the newest valid checkpoint in DIR/checkpoints");
   resume->add_option("DIR", resume_dir, "Run directory (of `wavesph run`)")->required()->check(CLI::ExistingDirectory);
   resume->add_option("--end-time", end_time, "Run to this simulated time [s] instead of time.end");
-  resume->add_option("--threads", threads, "OpenMP threads (any count: the result is the same bits)");
+  resume->add_option("--threads", threads, "OpenMP threads, at most 4 × the processors (any count: the result is the same bits)");
   resume->add_option("--max-steps", max_steps, "Stop after this many more steps");
 
   std::vector<std::string> run_dirs;
@@ -249,7 +268,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? kExitOk : kExitBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::fprintf(stderr, "wavesph: error: %s (see wavesph --help)\n", one_line(e.what()).c_str());
+    return kExitBadInput;
   }
   try {
     if (*run) return cmd_run(case_path, out_dir, threads, end_time, max_steps, sets, overwrite);
@@ -258,13 +279,13 @@ int main(int argc, char** argv) {
     if (*formulas) return cmd_formulas(case_path, sets, json, design_height_factor);
     if (*analyze) return cmd_analyze(run_dirs, out_dir, t_from, !no_plots);
   } catch (const InputError& e) {
-    std::fprintf(stderr, "wavesph: error: %s\n", e.what());
+    std::fprintf(stderr, "wavesph: error: %s\n", one_line(e.what()).c_str());
     return kExitBadInput;
   } catch (const NumericalFailure& e) {
-    std::fprintf(stderr, "\nwavesph: run stopped: %s\n", e.what());
+    std::fprintf(stderr, "\nwavesph: run stopped: %s\n", one_line(e.what()).c_str());
     return kExitNumerical;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "wavesph: error: %s\n", e.what());
+    std::fprintf(stderr, "wavesph: error: %s\n", one_line(e.what()).c_str());
     return kExitFailure;
   }
   return kExitFailure;

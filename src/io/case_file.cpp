@@ -1,6 +1,7 @@
 #include "io/case_file.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -9,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "physics/linear_waves.hpp"
 #include "physics/solver_registry.hpp"
 
 namespace wavesph {
@@ -45,6 +47,7 @@ void read_fluid(TomlSection sec, Case& c) {
 void read_resolution(TomlSection sec, Case& c) {
   c.sph.dx = sec.real("dx");
   sec.check(c.sph.dx > 0, "dx", "must be > 0 [m]");
+  c.dx_where = sec.where("dx");
   c.h_coefficient = sec.real("h_coefficient", 0.92);
   sec.check(c.h_coefficient >= 0.5 && c.h_coefficient <= 2.0, "h_coefficient",
             "must be in [0.5, 2] (h = c_h·√(dx² + dz²))");
@@ -184,9 +187,18 @@ void read_breakwater(TomlSection sec, Case& c) {
   sec.check(b.slope_top_x() > b.toe_x, "caisson_face_x",
             fmt::format("the slope would not rise seawards: caisson_face_x − berm_width = {} m must be beyond "
                         "mound_toe_x = {} m", b.slope_top_x(), b.toe_x));
+  // The still water stands over the berm and below the crest: the section of Goda's and Takahashi's
+  // formulas (physics/breakwater_formulas.hpp: d > 0 over the berm, h_c ≥ 0).
+  const double z_swl = c.z_swl();
+  sec.check(z_swl > b.berm_z(), "mound_height",
+            fmt::format("the still-water level ({} m, the top of geometry.fluid) must be above the berm "
+                        "(bed_z + mound_height = {} m)", z_swl, b.berm_z()));
   b.crest_z = sec.real("caisson_crest_z", 0.566);
   sec.check(b.crest_z > b.berm_z(), "caisson_crest_z",
             fmt::format("must be above the berm (bed_z + mound_height = {} m)", b.berm_z()));
+  sec.check(b.crest_z >= z_swl, "caisson_crest_z",
+            fmt::format("{} m is below the still-water level ({} m, the top of geometry.fluid): the crest "
+                        "freeboard h_c of the formulas must be ≥ 0", b.crest_z, z_swl));
   b.caisson_width = sec.real("caisson_width", 0.30);
   sec.check(b.caisson_width >= 2.0 * c.sph.h, "caisson_width",
             fmt::format("must be ≥ 2h = {:.4g} m (the crest must hold off the water passing over it) [m]", 2.0 * c.sph.h));
@@ -246,6 +258,32 @@ void read_checkpoint(TomlSection sec, Case& c) {
   sec.finish();
 }
 
+// The wave the paddle makes at the case's depth (linear theory), refused where the particles cannot carry
+// it or where it would break at the paddle. A wave needs L ≥ 10 dx: the kernel spans 2h ≈ 3.7 dx, so a
+// shorter one is under three kernel widths long; and H > dx, or its crest and trough lie within one row
+// of particles (the shipped cases have 8–12 per height). The steepness limit is Miche's (1944),
+// H/L = 0.142·tanh(kd): a steeper wave breaks, which linear theory and the piston's transfer function
+// (physics/linear_waves.hpp) do not describe.
+void check_wave(TomlSection& sec, const Case& c, const WavemakerSpec& w) {
+  constexpr double kMinPerWavelength = 10, kMinPerHeight = 1, kMiche = 0.142;
+  const double d = c.depth();
+  if (!(d > 0)) return;  // no water above the bed: the geometry refuses the case (build_scene)
+  const LinearWave wave = linear_wave(w.height, w.period, d, c.gravity);
+  const double dx = c.sph.dx;
+  sec.check(wave.length >= kMinPerWavelength * dx, "period",
+            fmt::format("the wavelength L = {:.4g} m (linear theory in d = {:.4g} m) is {:.3g} dx: it needs at "
+                        "least {:g} particles per wavelength, L ≥ {:.4g} m (a longer period or a smaller dx)",
+                        wave.length, d, wave.length / dx, kMinPerWavelength, kMinPerWavelength * dx));
+  const double limit = kMiche * std::tanh(wave.kd);
+  sec.check(w.height / wave.length < limit, "height",
+            fmt::format("H/L = {:.4g} is at or beyond the breaking limit 0.142·tanh(kd) = {:.4g} (Miche 1944; "
+                        "L = {:.4g} m, kd = {:.4g}): the wave would break at the paddle, H < {:.4g} m",
+                        w.height / wave.length, limit, wave.length, wave.kd, limit * wave.length));
+  sec.check(w.height > kMinPerHeight * dx, "height",
+            fmt::format("H = {:g} m is not more than dx = {:g} m: the particles cannot resolve the wave (the "
+                        "shipped cases have 8–12 particles per height)", w.height, dx));
+}
+
 void read_wavemaker(TomlSection sec, Case& c) {
   WavemakerSpec w;
   w.where = sec.where();
@@ -264,6 +302,7 @@ void read_wavemaker(TomlSection sec, Case& c) {
   sec.check(w.height > 0, "height", "must be > 0 [m]");
   w.period = sec.real("period");
   sec.check(w.period > 0, "period", "must be > 0 [s]");
+  check_wave(sec, c, w);
   w.ramp = sec.real("ramp", 2.0 * w.period);
   sec.check(w.ramp >= 0, "ramp", "must be ≥ 0 [s] (0 = no ramp)");
   w.absorption = sec.flag("absorption", true);
@@ -372,6 +411,33 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   read_time(root.table("time", true), c);
   root.finish();
   return c;
+}
+
+double FluidSpec::top() const {
+  switch (shape) {
+    case Shape::kRectangle: return max[1];
+    case Shape::kPolygon: {
+      double z = -1e300;
+      for (const Point& p : points) z = std::max(z, p[1]);
+      return z;
+    }
+    case Shape::kBelowLevel: return level;
+  }
+  return 0;
+}
+
+double Case::z_swl() const {
+  double z = -1e300;
+  for (const FluidSpec& f : fluids) z = std::max(z, f.top());
+  return z;
+}
+
+double Case::z_bed() const {
+  double z = 1e300;
+  for (const WallSpec& w : walls) {
+    for (const Point& p : w.points) z = std::min(z, p[1]);
+  }
+  return z;
 }
 
 Case load_case(const std::string& path, const std::vector<std::string>& overrides) {

@@ -45,8 +45,21 @@ void install_stop_handlers() {
 }
 
 int resolve_threads(int requested) {
+  // More threads than cores only make OpenMP's barriers spin (the results are the same bits for any
+  // count): 4 × the processors leaves room for a scheduler that reports fewer than the run may use, and
+  // refuses a slip such as --threads 100000, whose thread stacks exhaust the process before it starts.
+  const int limit = 4 * omp_get_num_procs();
+  if (requested < 0 || requested > limit) {
+    throw InputError(fmt::format("--threads: {} is not in [1, {}] (4 × the {} processors)", requested, limit,
+                                 omp_get_num_procs()));
+  }
   if (requested > 0) omp_set_num_threads(requested);
-  return omp_get_max_threads();
+  const int n = omp_get_max_threads();
+  if (n > limit) {
+    throw InputError(fmt::format("OMP_NUM_THREADS: {} threads is more than {} (4 × the {} processors); give "
+                                 "--threads N", n, limit, omp_get_num_procs()));
+  }
+  return n;
 }
 
 namespace {
@@ -82,7 +95,8 @@ class RunObserver final : public StepObserver {
   // `resume`: the series files exist and are continued (after restore_outputs).
   RunObserver(const Case& c, const Scene& scene, Stepper& stepper, const fs::path& dir, Log& log,
               std::FILE* console, double t_end, std::optional<std::uint64_t> max_steps, bool resume)
-      : c_(c), case_text_(resolved_toml(c)), stepper_(stepper), z_swl_(scene.sph.z_swl), dir_(dir), log_(log),
+      : c_(c), case_text_(resolved_toml(c)), stepper_(stepper), z_swl_(scene.sph.z_swl), c0_(scene.sph.c0),
+        dt_rest_(scene.sph.cfl * scene.sph.h / scene.sph.c0), dir_(dir), log_(log),
         diag_((dir / "series" / "diagnostics.csv").string(),
               {"t", "step", "dt", "n_fluid", "n_wall", "mass", "e_kin", "e_pot", "rho_min", "rho_max", "n_lost",
                "x_max", "z_max", "v_max", "n_overtopped", "overtopping"}, resume),
@@ -127,6 +141,7 @@ class RunObserver final : public StepObserver {
   }
 
   void after_step(const Clock& clock) override {
+    check_time_step(clock);
     output(clock, false);
     const double wall = c_.checkpoint.wall_interval;
     if (checkpoints_.due(clock.t) ||
@@ -186,10 +201,12 @@ class RunObserver final : public StepObserver {
     }
   }
 
-  // Writes a checkpoint of the state after the step just taken (unless one is there already).
+  // Writes a checkpoint of the state after the step just taken (unless one is there already); a state
+  // that is not physical is a NumericalFailure instead, never a checkpoint.
   void checkpoint(const Clock& clock) {
     checkpoints_.advance(clock.t);
     if (clock.step == last_checkpoint_step_ && !last_checkpoint_.empty()) return;
+    check_state(compute_diagnostics(stepper_.particles(), c_.gravity), clock);
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < series_files_.size(); ++i) {
       series_files_[i]->sync();
@@ -243,8 +260,50 @@ class RunObserver final : public StepObserver {
  private:
   static std::string snapshot_name(std::uint64_t i) { return fmt::format("snapshot_{:06}.h5", i); }
 
+  // A blown-up run whose values stay finite, so that the solver's own checks (NaN, a particle through a
+  // wall or out of the domain) do not see it: the step the forces propose collapses, and densities go
+  // negative. At rest the step is CFL·h/c0; a thousandth of that takes speeds of a thousand times the
+  // speed of sound or accelerations of 10⁶ c0²/h, which no resolved flow has.
+  static constexpr double kCollapsedStep = 1e-3;  // [-] of CFL·h/c0
+
+  // The fluid particle of the largest `badness(i)` (NaN counts as the largest), for the failure's message.
+  template <class Badness>
+  std::size_t worst_fluid_particle(Badness badness) const {
+    const Particles& s = stepper_.particles();
+    std::size_t worst = s.size();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
+      if (worst == s.size() || !(badness(i) <= badness(worst))) worst = i;
+    }
+    return worst < s.size() ? worst : 0;
+  }
+
+  void check_time_step(const Clock& clock) const {
+    if (!(clock.dt_next < kCollapsedStep * dt_rest_)) return;
+    const Particles& s = stepper_.particles();
+    const auto speed = [&](std::size_t i) { return std::hypot(s.vx[i], s.vz[i]); };
+    const std::size_t fastest = worst_fluid_particle(speed);
+    const double v_max = speed(fastest);
+    throw NumericalFailure(fmt::format(
+        "the time step collapsed to {:.3g} s at t = {:.6f} s (step {}), {:.2g} of CFL·h/c0 = {:.3g} s: the flow is "
+        "no longer resolved (fluid particle {} at x = {:.6g} m, z = {:.6g} m moves at {:.3g} m/s; c0 = {:.4g} m/s)",
+        clock.dt_next, clock.t, clock.step, clock.dt_next / dt_rest_, dt_rest_, s.id[fastest], s.x[fastest],
+        s.z[fastest], v_max, c0_));
+  }
+
+  void check_state(const Diagnostics& d, const Clock& clock) const {
+    if (d.n_fluid == 0 || (d.rho_min > 0 && std::isfinite(d.rho_max) && std::isfinite(d.e_kin))) return;
+    const Particles& s = stepper_.particles();
+    const std::size_t worst = worst_fluid_particle([&](std::size_t i) { return -s.rho[i]; });
+    throw NumericalFailure(fmt::format(
+        "fluid particle {} has density {:.4g} kg/m³ at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}): the state "
+        "is not physical (density range [{:.4g}, {:.4g}] kg/m³, largest speed {:.3g} m/s; c0 = {:.4g} m/s)",
+        s.id[worst], s.rho[worst], s.x[worst], s.z[worst], clock.t, clock.step, d.rho_min, d.rho_max, d.v_max, c0_));
+  }
+
   void write_series(const Clock& clock) {
     const Diagnostics d = compute_diagnostics(stepper_.particles(), c_.gravity);
+    check_state(d, clock);
     diag_.row({clock.t, static_cast<double>(clock.step), clock.dt, static_cast<double>(d.n_fluid),
                static_cast<double>(d.n_wall), d.mass, d.e_kin, d.e_pot, d.rho_min, d.rho_max,
                static_cast<double>(clock.n_lost), d.x_max, d.z_max, d.v_max, static_cast<double>(clock.n_overtopped),
@@ -289,6 +348,8 @@ class RunObserver final : public StepObserver {
   std::string case_text_;  // the resolved case, stored in checkpoints
   Stepper& stepper_;
   double z_swl_;  // still-water level: gauges report η = z_s − z_swl
+  double c0_;     // speed of sound [m/s]
+  double dt_rest_;  // the step of the fluid at rest, CFL·h/c0 [s]
   fs::path dir_;
   Log& log_;
   CsvSeries diag_;
@@ -316,6 +377,8 @@ class RunObserver final : public StepObserver {
   std::string last_checkpoint_;
 };
 
+// A directory holds a run once its case.toml is there: run_case writes it last of the start, so that a
+// start that is refused or fails leaves nothing that blocks the next one.
 void prepare_directory(const fs::path& dir, bool overwrite) {
   std::error_code ec;
   if (fs::exists(dir / "case.toml") && !overwrite) {
@@ -327,6 +390,7 @@ void prepare_directory(const fs::path& dir, bool overwrite) {
     fs::remove_all(dir / "snapshots", ec);
     fs::remove_all(dir / "checkpoints", ec);
     fs::remove(dir / "log.txt", ec);
+    fs::remove(dir / "case.toml", ec);
   }
   for (const char* sub : {"series", "snapshots"}) {
     fs::create_directories(dir / sub, ec);
@@ -364,6 +428,8 @@ RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, Log& lo
   try {
     run_time_loop(stepper, clock, t_end, obs);
     obs.checkpoint(clock);
+    sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    obs.output(clock, true);
   } catch (const NumericalFailure& e) {
     obs.finish();
     log.line(fmt::format("error: {}", e.what()), false);
@@ -383,9 +449,7 @@ RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, Log& lo
     }
     throw;
   }
-  sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   sum.phases = stepper.times;
-  obs.output(clock, true);
   obs.finish();
   sum.checkpoint = obs.last_checkpoint();
   sum.stop_signal = g_stop_signal;
@@ -428,16 +492,20 @@ std::string physics_of(const Case& c) {
 
 RunSummary run_case(const Case& c, const RunOptions& opt) {
   const fs::path dir(opt.out_dir);
-  Scene scene = build_scene(c);  // geometry errors before anything is written
-  prepare_directory(dir, opt.overwrite);
-  {
-    std::ofstream out(dir / "case.toml");
-    out << resolved_toml(c);
-    if (!out.flush()) throw OutputError(fmt::format("cannot write {}", (dir / "case.toml").string()));
-  }
-  Log log((dir / "log.txt").string(), opt.console);
   RunSummary sum;
-  sum.threads = resolve_threads(opt.threads);
+  sum.threads = resolve_threads(opt.threads);  // the thread count and the geometry refused before anything is written
+  Scene scene = build_scene(c);
+  // A directory this start makes is removed again if the start fails (its case.toml comes last).
+  struct Made {
+    fs::path dir;
+    bool keep = false;
+    ~Made() {
+      std::error_code ec;
+      if (!keep && !dir.empty()) fs::remove_all(dir, ec);
+    }
+  } made{fs::exists(dir) ? fs::path() : dir};
+  prepare_directory(dir, opt.overwrite);
+  Log log((dir / "log.txt").string(), opt.console);
   sum.n_fluid = scene.n_fluid;
   sum.n_wall = scene.n_wall;
   const double t_end = opt.end_time.value_or(c.t_end);
@@ -446,11 +514,19 @@ RunSummary run_case(const Case& c, const RunOptions& opt) {
   RunObserver obs(c, scene, *stepper, dir, log, opt.console, t_end, opt.max_steps, false);
   obs.start(sum.clock);
   obs.output(sum.clock, false);  // the initial state
+  {
+    std::ofstream out(dir / "case.toml");
+    out << resolved_toml(c);
+    if (!out.flush()) throw OutputError(fmt::format("cannot write {}", (dir / "case.toml").string()));
+  }
+  made.keep = true;
   return drive(scene, *stepper, obs, log, sum, t_end, dir);
 }
 
 RunSummary resume_run(const RunOptions& opt) {
   const fs::path dir(opt.out_dir);
+  RunSummary sum;
+  sum.threads = resolve_threads(opt.threads);
   if (!fs::exists(dir / "case.toml")) {
     throw InputError(fmt::format("{}: no case.toml: not a run directory of `wavesph run`", dir.string()));
   }
@@ -466,10 +542,17 @@ RunSummary resume_run(const RunOptions& opt) {
                                  "[checkpoint] may change between a run and its resumption)",
                                  (dir / "case.toml").string(), ck.path()));
   }
-  Scene scene = build_scene(c);
-  RunSummary sum;
-  sum.threads = resolve_threads(opt.threads);
   const double t_end = opt.end_time.value_or(c.t_end);
+  {
+    Clock at;
+    ck.restore([&](StateVisitor& v) { at.visit_state(v); });
+    if (t_end < at.t - end_time_tolerance(t_end)) {
+      throw InputError(fmt::format("{} = {:g} s is before the time of the checkpoint {} (t = {:.6g} s): a run "
+                                   "cannot go back; resume to a later time", opt.end_time ? "--end-time" : "time.end",
+                                   t_end, ck.path(), at.t));
+    }
+  }
+  Scene scene = build_scene(c);
   auto stepper = make_wcsph_solver(std::move(ck.particles()), scene.sph, scene.grid, scene.piston);
   for (std::uint8_t k : stepper->particles().kind) (k == static_cast<std::uint8_t>(Kind::kFluid) ? sum.n_fluid : sum.n_wall)++;
   scene.n_fluid = sum.n_fluid;

@@ -11,6 +11,8 @@ expect 0 "--end-time" -- "$exe" run --help
 expect 0 "CASE" -- "$exe" check --help
 expect 0 "particles +1960 fluid" -- "$exe" check "$src/cases/still_tank.toml"
 expect 0 "expected dt" -- "$exe" check "$src/cases/dam_break.toml"
+grep -qE "^wall time .* a rough guide at [0-9.e+]+ particle-steps/s per thread \(as measured on a 2-core machine, notes/performance.md\)" \
+  "$work/out" || { echo "FAIL: check's wall time does not say it is a rough guide, from which rate"; cat "$work/out"; fail=1; }
 # Wave theory for the flume's wave (L = 2.0232 m for T = 1.3 s in d = 0.326 m, issue 4's worked check).
 expect 0 "wavelength L +2.0231[89]" -- "$exe" check "$src/cases/flume.toml"
 expect 0 '"L": 2.0231' -- "$exe" formulas "$src/cases/flume.toml" --json
@@ -30,6 +32,74 @@ one_line
 expect 2 "numerics.cfl: must be in" -- "$exe" check "$src/cases/still_tank.toml" --set numerics.cfl=3
 expect 2 "time.ends?: unknown key" -- "$exe" check "$src/cases/still_tank.toml" --set time.ends=3
 expect 2 "" -- "$exe" run "$work/does_not_exist.toml"
+# Every refusal of the command line is one line prefixed wavesph: (CLI11's own errors too), status 2.
+for args in "run $src/cases/still_tank.toml --threads abc" "run $src/cases/still_tank.toml --bogus" "check" \
+            "check $work/does_not_exist.toml" "resume" "frobnicate"; do
+  expect 2 "^wavesph: error: " -- "$exe" $args
+  one_line
+done
+expect 2 "geometry.fluid\[99999999999999999999\]' names no table" -- "$exe" check "$src/cases/flume.toml" \
+  --set 'geometry.fluid[99999999999999999999].x_min=1'
+one_line
+expect 2 "numerics.kernel: unknown value" -- "$exe" check "$src/cases/still_tank.toml" --set $'numerics.kernel=a\nb'
+one_line
+for t in inf -1 nan 1e400 0; do
+  expect 2 "^wavesph: error: --end-time: must be a finite time > 0" -- "$exe" run "$src/cases/still_tank.toml" \
+    -o "$work/end_time" --end-time $t
+  one_line
+done
+for n in 0 -1; do
+  expect 2 "^wavesph: error: --max-steps: must be ≥ 1" -- "$exe" run "$src/cases/still_tank.toml" -o "$work/end_time" \
+    --max-steps $n
+  one_line
+done
+[ -e "$work/end_time" ] && { echo "FAIL: a refused command line made a run directory"; fail=1; }
+# A thread count beyond 4 × the processors is refused before a run directory is made (100000
+# threads exhaust the process).
+for n in 100000 -1; do
+  expect 2 "^wavesph: error: --threads: $n is not in \[1, [0-9]+\]" -- "$exe" run "$src/cases/still_tank.toml" \
+    -o "$work/threads" --threads $n
+  one_line
+done
+expect 2 "^wavesph: error: OMP_NUM_THREADS: 100000 threads" -- env OMP_NUM_THREADS=100000 "$exe" run \
+  "$src/cases/still_tank.toml" -o "$work/threads"
+[ -e "$work/threads" ] && { echo "FAIL: a refused thread count made a run directory"; fail=1; }
+expect 0 "results in" -- "$exe" run "$src/cases/still_tank.toml" -o "$work/threads" --threads 1 --max-steps 1
+# A start that fails (here: log.txt cannot be opened) leaves no case.toml, so the rerun is not blocked.
+mkdir -p "$work/failed_start/log.txt"
+expect 1 "cannot open .*log.txt" -- "$exe" run "$src/cases/still_tank.toml" -o "$work/failed_start" --max-steps 1
+[ -e "$work/failed_start/case.toml" ] && { echo "FAIL: a failed start left case.toml"; fail=1; }
+rmdir "$work/failed_start/log.txt"
+expect 0 "results in" -- "$exe" run "$src/cases/still_tank.toml" -o "$work/failed_start" --max-steps 1
+# A wave the particles cannot carry (T = 1 µs: L = 1.6e-12 m) is refused by every sub-command alike, naming
+# file, line and key, before a run directory is made.
+printf 'base = "%s/cases/flume.toml"\n[wavemaker]\nperiod = 1e-6\n' "$src" > "$work/short_wave.toml"
+for cmd in check formulas "run -o $work/short_wave"; do
+  expect 2 "^wavesph: error: .*short_wave.toml:3:[0-9]+: wavemaker.period: .*particles per wavelength" -- \
+    "$exe" $cmd "$work/short_wave.toml"
+  one_line
+done
+[ -e "$work/short_wave" ] && { echo "FAIL: a refused wave made a run directory"; fail=1; }
+expect 2 "wavemaker.height: .*breaking limit" -- "$exe" check "$src/cases/flume.toml" --set wavemaker.height=0.5
+# Still water above the caisson's crest: refused alike by check, formulas and run (status 2, file:line:key).
+for cmd in check formulas "run -o $work/over_crest"; do
+  expect 2 "^wavesph: error: .*base.toml:[0-9]+:[0-9]+: breakwater.caisson_crest_z: .*below the still-water level" -- \
+    "$exe" $cmd "$src/cases/breakwater/case08.toml" --set "geometry.fluid[0].level=0.6"
+  one_line
+done
+[ -e "$work/over_crest" ] && { echo "FAIL: a refused case made a run directory"; fail=1; }
+# A dx that makes more particles than a 32-bit id numbers, or than the memory holds (3e9 particles of
+# about 280 B), is refused from the estimate before any particle is made (not by std::bad_alloc).
+printf 'base = "%s/cases/flume.toml"\n[resolution]\ndx = 1e-5\n' "$src" > "$work/tiny_dx.toml"
+expect 2 "^wavesph: error: .*tiny_dx.toml:3:[0-9]+: resolution.dx: 1e-05 m makes about 2.77e\+10 particles, more than the 4294967295" \
+  -- "$exe" check "$work/tiny_dx.toml"
+one_line
+for cmd in check "run -o $work/tiny_dx"; do
+  expect 2 "^wavesph: error: --set resolution.dx=3e-5: resolution.dx: .* about 3.08e\+09 particles, which need at least [0-9]+ GB" \
+    -- "$exe" $cmd "$src/cases/flume.toml" --set resolution.dx=3e-5
+  one_line
+done
+[ -e "$work/tiny_dx" ] && { echo "FAIL: a refused dx made a run directory"; fail=1; }
 # A short run: the run directory and its files; --threads is logged.
 expect 0 "results in" -- "$exe" run "$src/cases/dam_break.toml" -o "$work/run" --threads 2 --max-steps 20 \
   --set resolution.dx=5e-3
@@ -37,6 +107,10 @@ for f in case.toml log.txt series/diagnostics.csv snapshots/particles.xdmf snaps
   [ -s "$work/run/$f" ] || { echo "FAIL: run directory lacks $f"; fail=1; }
 done
 grep -q "2 threads" "$work/run/log.txt" || { echo "FAIL: thread count not logged"; fail=1; }
+# A run cannot be resumed to a time before its checkpoint.
+expect 2 "^wavesph: error: --end-time = 0.001 s is before the time of the checkpoint .*checkpoint_0*20.h5 \(t = " -- \
+  "$exe" resume "$work/run" --end-time 0.001
+one_line
 head -1 "$work/run/series/diagnostics.csv" | grep -q "^t,step,dt,n_fluid,n_wall,mass,e_kin,e_pot,rho_min,rho_max,n_lost" \
   || { echo "FAIL: diagnostics header"; fail=1; }
 # A flume run writes the paddle and gauge series.

@@ -108,6 +108,8 @@ TEST(CaseFile, WrongTypeIsRefused) {
 TEST(CaseFile, OutOfRangeAndUnphysicalValuesAreRefused) {
   expect_refused(error_of(edit("dx = 0.01", "dx = -0.01")), "resolution.dx", "must be > 0", 2);
   expect_refused(error_of(edit("dx = 0.01", "dx = 0")), "resolution.dx", "must be > 0");
+  // 1.5e11 particles, more than a 32-bit id numbers: refused before any is made.
+  expect_refused(error_of(edit("dx = 0.01", "dx = 1e-6")), "resolution.dx", "more than the 4294967295", 2);
   expect_refused(error_of(edit("[[geometry.wall]]", "[numerics]\ncfl = 1.5\n[[geometry.wall]]")), "numerics.cfl",
                  "must be in (0, 1]");
   expect_refused(error_of(edit("end = 1.0", "end = -2")), "time.end", "must be > 0");
@@ -189,6 +191,8 @@ TEST(CaseFile, OverridesFromTheCommandLine) {
   const Case moved = parse_case(kGood, "good.toml", {"geometry.wall[0].points=[[0.0, 0.6], [0.0, 0.0], [0.7, 0.0], [0.7, 0.6]]"});
   EXPECT_DOUBLE_EQ(moved.walls[0].points[2][0], 0.7);
   expect_refused(error_of(kGood, {"geometry.wall[3].name=x"}), "geometry.wall[3]", "names no table");
+  expect_refused(error_of(kGood, {"geometry.fluid[99999999999999999999].x_min=1"}),
+                 "geometry.fluid[99999999999999999999]", "names no table");  // beyond size_t
   expect_refused(error_of(kGood, {"geometry.wall[0].colour=1"}), "geometry.wall[0].colour", "unknown key");
 }
 
@@ -241,7 +245,7 @@ TEST(CaseFile, WavemakerAndGauges) {
   EXPECT_NE(resolved_toml(c).find("drift_time"), std::string::npos) << "defaults in the resolved case";
 
   // Each bad edit of the flume: {from, to, key named, reason}.
-  const std::array<std::array<const char*, 4>, 10> bad = {{
+  const std::array<std::array<const char*, 4>, 14> bad = {{
       {"wall = \"paddle\"", "wall = \"flap\"", "wavemaker.wall", "no geometry.wall"},
       {"[[0.0, 0.6], [0.0, 0.0]]", "[[0.0, 0.0], [0.0, 0.6]]", "wavemaker.wall", "from top to bottom"},
       {"height = 0.05", "height = -0.05", "wavemaker.height", "must be > 0"},
@@ -252,6 +256,11 @@ TEST(CaseFile, WavemakerAndGauges) {
       {"x = 1.0", "x = 4.0", "gauge[0].x", "outside the walls"},
       {"name = \"G1\"", "name = \"G,1\"", "gauge[0].name", "without commas"},
       {"[time]", "[[gauge]]\nname = \"G1\"\nx = 2.0\n[time]", "gauge[1].name", "already the name"},
+      // The wave must be resolved by the particles and must not break at the paddle (L = 2.45 m, kd = 0.77).
+      {"period = 1.5", "period = 1e-6", "wavemaker.period", "particles per wavelength"},
+      {"period = 1.5", "period = 0.3", "wavemaker.period", "L ≥ 0.2 m"},
+      {"height = 0.05", "height = 0.24", "wavemaker.height", "breaking limit"},
+      {"height = 0.05", "height = 0.02", "wavemaker.height", "not more than dx"},
   }};
   for (const auto& [from, to, key, reason] : bad) expect_refused(error_of(flume_edit(from, to)), key, reason);
   expect_refused(error_of(kFlume, {"wavemaker.absorption=maybe"}), "wavemaker.absorption", "must be");
@@ -377,13 +386,15 @@ TEST(CaseFile, BreakwaterDrawsItsWallsAndTheCaissonFace) {
   }
   EXPECT_EQ(n_caisson, 39u + 30u);  // face 0.385 m and crest 0.30 m at Δb = 0.01 m (the last point once)
 
-  const std::array<std::array<const char*, 4>, 6> bad = {{
+  const std::array<std::array<const char*, 4>, 7> bad = {{
       {"berm_width = 0.20", "berm_width = 0.80", "breakwater.caisson_face_x", "would not rise"},
       {"berm_width = 0.20", "berm_width = 0.2\ncaisson_crest_z = 0.1", "breakwater.caisson_crest_z", "above the berm"},
       {"berm_width = 0.20", "berm_width = 0.2\ncaisson_width = 0.01", "breakwater.caisson_width", "must be ≥ 2h"},
       {"berm_width = 0.20", "berm_width = 0.2\n[breakwater.force]\nl_int = 0.005", "breakwater.force.l_int", "must be > dx"},
       {"berm_width = 0.20", "berm_width = 0.2\nequivalent_berm = \"toe\"", "breakwater.equivalent_berm", "unknown value"},
-      {"level = 0.326", "level = 0.15", "breakwater", "above the berm"},
+      {"level = 0.326", "level = 0.15", "breakwater.mound_height", "above the berm"},
+      // Still water over the crest: refused by the reader, so that check, formulas and run agree.
+      {"level = 0.326", "level = 0.6", "breakwater.caisson_crest_z", "below the still-water level"},
   }};
   for (const auto& [from, to, key, reason] : bad) expect_refused(error_of(edit(from, to, kBreakwater)), key, reason);
 }
