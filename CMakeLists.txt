@@ -19,11 +19,6 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
 add_compile_options(-Wall -Wextra -Werror)
-# Every expression is rounded as written: no contraction of a*b + c into a fused multiply-add, which GCC
-# otherwise forms wherever -march allows and its passes happen to see the pattern. So the bits of a run
-# depend on the arithmetic written, not on inlining or on the machine's FMA units: a restructured loop
-# that does the same arithmetic gives the same bits, and so do the native, generic and sanitizer builds.
-add_compile_options(-ffp-contract=off)
 if(WAVESPH_NATIVE AND NOT WAVESPH_SANITIZE)
   add_compile_options(-march=native)
 endif()

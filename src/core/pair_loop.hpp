@@ -4,6 +4,7 @@
 // itself) and hands it to the pass's terms. A pass's terms are the two functors; the traversal is here.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -18,6 +19,17 @@ struct Pair {
   double dx, dz;  // r_ij [m]
   double r2;      // |r_ij|² [m²]
 };
+
+// |r|² = dx² + dz², rounded the same way in every pass: where the machine fuses multiply-adds, GCC
+// contracts dx·dx + dz·dz into fma(dx, dx, dz·dz) or into fma(dz, dz, dx·dx) depending on the code
+// around it, which changes the last bit; the fused form written out leaves it no choice.
+inline double squared_distance(double dx, double dz) {
+#ifdef __FMA__
+  return std::fma(dx, dx, dz * dz);
+#else
+  return dx * dx + dz * dz;
+#endif
+}
 
 // Whether a pass sums over the particle itself (the Shepard filter's Σ_b m_b W_ab does).
 enum class WithSelf : bool { kNo = false, kYes = true };
@@ -35,7 +47,7 @@ inline void for_each_pair(const Particles& s, const CellIndex& cells, std::size_
   const double x_i = s.x[i], z_i = s.z[i];
   cells.for_each_candidate(i, [&](std::uint32_t j) {
     const double dx = x_i - s.x[j], dz = z_i - s.z[j];
-    const double r2 = dx * dx + dz * dz;
+    const double r2 = squared_distance(dx, dz);
     if (s.kind[j] != kFluid) {
       on_wall(Pair{j, dx, dz, r2});
       return;
