@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The reference study (DESIGN.md §4, issue 4): the cases of cases/breakwater/ (all 14 by default) one after
+# The reference study (DESIGN.md §4): the cases of cases/breakwater/ (all 14 by default) one after
 # the other, then `wavesph analyze` on them all: each run's report/ and, for several cases, the sweep report
 # (the force maxima against depth and against wave height, beside the formulas) in OUT/sweep_report/.
 #

@@ -376,7 +376,7 @@ std::string formulas_markdown(const std::optional<FormulaComparison>& f, const R
   std::string s = "## Formulas and loading regime\n\n";
   if (!f) {
     return s + "Not available in this build: the PROVERBS regime and the Goda / Goda–Takahashi forces join "
-               "this report with src/physics/breakwater_formulas.* (issue 4, item 4).\n\n";
+               "this report with src/physics/breakwater_formulas.* (DESIGN.md §4).\n\n";
   }
   s += fmt::format("PROVERBS regime: **{}** with the target height H = {} m, **{}** with the measured height "
                    "H = {} m (h_b* = {}, H_s* = {}, B* = {}).\n\n",

@@ -1,4 +1,4 @@
-// `wavesph analyze DIR…` (DESIGN.md §4 "Analysis the users do on every run", §6; issue 4, item 5): reads a
+// `wavesph analyze DIR…` (DESIGN.md §4 "Analysis the users do on every run", §6): reads a
 // run directory's series, does the per-wave force analysis (physics/force_analysis.hpp), the wave heights at
 // the gauges and the overtopping per wave, and writes the report; several run directories also give the
 // sweep report.

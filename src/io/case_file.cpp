@@ -126,7 +126,7 @@ void read_geometry(TomlSection sec, Case& c) {
     WallSpec spec;
     spec.name = w.text("name", fmt::format("wall{}", c.walls.size() + 1));
     spec.closed = w.flag("closed", false);
-    w.upgrade_flag("depth_factor", "still_water", "none");  // a boolean until session 6 (true: the default)
+    w.upgrade_flag("depth_factor", "still_water", "none");  // a boolean in earlier versions (true: the default)
     const std::string factor = w.choice("depth_factor", kDepthFactorNames, "still_water");
     // kDepthFactorNames lists the enum's values in its order.
     spec.depth_factor = static_cast<WallSpec::DepthFactor>(
@@ -205,7 +205,7 @@ void read_breakwater(TomlSection sec, Case& c) {
   constexpr std::string_view kBerms[] = {"mid_mound", "crest"};
   b.berm_at_mid_mound = sec.choice("equivalent_berm", kBerms, "mid_mound") == "mid_mound";
 
-  // The control volumes: defaults in spacings of the lattice (the sensitivity study in the issue-4 note).
+  // The control volumes: defaults in spacings of the lattice (the sensitivity study: notes/caisson_force.md).
   TomlSection f = sec.table("force");
   b.l_int = f.real("l_int", 8.0 * c.sph.dx);
   f.check(b.l_int > c.sph.dx, "l_int", fmt::format("must be > dx = {} m (no fluid particle is nearer the wall)", c.sph.dx));

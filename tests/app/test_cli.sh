@@ -13,7 +13,7 @@ expect 0 "particles +1960 fluid" -- "$exe" check "$src/cases/still_tank.toml"
 expect 0 "expected dt" -- "$exe" check "$src/cases/dam_break.toml"
 grep -qE "^wall time .* a rough guide at [0-9.e+]+ particle-steps/s per thread \(as measured on a 2-core machine, notes/performance.md\)" \
   "$work/out" || { echo "FAIL: check's wall time does not say it is a rough guide, from which rate"; cat "$work/out"; fail=1; }
-# Wave theory for the flume's wave (L = 2.0232 m for T = 1.3 s in d = 0.326 m, issue 4's worked check).
+# Wave theory for the flume's wave (L = 2.0232 m for T = 1.3 s in d = 0.326 m, the worked check of DESIGN.md §4's case 8).
 expect 0 "wavelength L +2.0231[89]" -- "$exe" check "$src/cases/flume.toml"
 expect 0 '"L": 2.0231' -- "$exe" formulas "$src/cases/flume.toml" --json
 for key in L k kd celerity group_velocity stroke paddle_amplitude; do

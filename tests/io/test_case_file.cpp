@@ -319,7 +319,7 @@ TEST(CaseFile, WallDepthFactorIsChosenPerWall) {
                  "expected one of");
 }
 
-// Until session 6 depth_factor was a boolean (true, the default: the still-water factor; false: ε(z) = 1),
+// In earlier versions depth_factor was a boolean (true, the default: the still-water factor; false: ε(z) = 1),
 // and runs made then carry it in their case.toml, which `analyze` and `check` read: it still reads, as
 // the choice it meant, and the resolved case then holds the choice.
 TEST(CaseFile, WallDepthFactorOfEarlierVersionsStillReads) {
