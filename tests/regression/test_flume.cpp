@@ -56,19 +56,21 @@ void expect_nothing_behind_the_paddle(const std::string& dir, const RunSummary& 
 
 // Generation: the wall at 5.5 m (2.7 L) keeps its reflection out of G1 (1 L) until about 8 s and out of
 // G2 (1.5 L) until about 7 s (group velocity 1.20 m/s); the waves emitted after the ramp (t ≥ 2 s) are
-// at G1 from 3.7 s and at G2 from 4.5 s.
+// at G1 from 3.7 s and at G2 from 4.5 s. The run goes on to 7.8 s: G1's up-crossings fall near 3.6, 4.9,
+// 6.2 and 7.5 s, so a run that ended at 7.5 s cut the second clean wave at its end or not, by a few
+// milliseconds of phase, and the mean was of one wave or of two from one build to another.
 TEST(Flume, GenerationWavelengthAndHeightAtThePaddle) {
   const double L = kWave.length;
   const Case c = shipped_case("flume", {kCiDx, points(5.5), gauge(0, L), gauge(1, 1.5 * L), gauge(2, 0.05 * L),
-                                        "gauge[2].name=NEAR", gauge(3, 5.5 - 0.5 * L), "time.end=7.5",
+                                        "gauge[2].name=NEAR", gauge(3, 5.5 - 0.5 * L), "time.end=7.8",
                                         "output.snapshot_interval=2.5"});
   const RunSummary sum = run_quiet(c, "flume_generation", 1);
   const std::string dir = std::string(WAVESPH_TEST_OUTPUT) + "/flume_generation";
   expect_nothing_behind_the_paddle(dir, sum);
   const Csv g = read_csv(dir + "/series/gauges.csv");
 
-  const auto waves = zero_upcrossing_waves(g["t"], g["G1"], 3.7, 7.5);
-  ASSERT_GE(waves.size(), 1u);
+  const auto waves = zero_upcrossing_waves(g["t"], g["G1"], 3.7, 7.8);
+  ASSERT_EQ(waves.size(), 2u);
   const double h1 = mean_height(waves);
   // Wavelength from the phase lag between G1 and G2 (0.5 L apart) over the window both are clean in;
   // the whole number of periods in the lag is taken from theory (the nearest one; they are 2k apart).
