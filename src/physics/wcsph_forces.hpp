@@ -24,10 +24,10 @@
 #include <type_traits>
 
 #include "core/cell_index.hpp"
-#include "core/phase_times.hpp"
-#include "core/particles.hpp"
-#include "physics/density_diffusion.hpp"
 #include "core/pair_loop.hpp"
+#include "core/particles.hpp"
+#include "core/phase_times.hpp"
+#include "physics/density_diffusion.hpp"
 #include "physics/eos.hpp"
 #include "physics/fluid_state.hpp"
 #include "physics/kernel_correction.hpp"
