@@ -16,7 +16,9 @@ struct PhaseTimes {
   double integration = 0;  // integrator, wavemaker, checks of the new state
   double output = 0;       // after each step: series, snapshots, checkpoints, progress
 
-  double total() const { return sort + lists + filter + pre_passes + pairs + integration + output; }
+  // The phases timed inside a step's own passes; the rest of a step is `integration`.
+  double passes() const { return sort + lists + filter + pre_passes + pairs; }
+  double total() const { return passes() + integration + output; }
 };
 
 // Adds the seconds between its construction and stop() (or its destruction) to `acc`.

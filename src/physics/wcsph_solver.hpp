@@ -73,7 +73,7 @@ class WcsphSolver final : public Stepper {
 
   void step(Clock& clock, double dt_max) override {
     const auto t0 = std::chrono::steady_clock::now();
-    const double timed_before = times.sort + times.lists + times.filter + times.pre_passes + times.pairs;
+    const double passes_before = times.passes();
     clock.n_lost += std::exchange(pending_.n_lost, 0);
     clock.n_overtopped += std::exchange(pending_.n_overtopped, 0);
     clock.overtopped_volume += std::exchange(pending_.overtopped_volume, 0.0);
@@ -108,8 +108,8 @@ class WcsphSolver final : public Stepper {
     ++clock.step;
     check_finite(clock);
     // The rest of the step: the integrator, the wavemaker, the checks.
-    const double timed = times.sort + times.lists + times.filter + times.pre_passes + times.pairs - timed_before;
-    times.integration += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - timed;
+    times.integration += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
+                         (times.passes() - passes_before);
   }
 
  private:
