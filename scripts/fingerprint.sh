@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The bits of a build: short runs of the shipped cases over every option the registry compiles, one hash
-# per run (the final checkpoint's particle state and every series). Two builds that print the same lines
+# per run (the final checkpoint's particle state, its all-zero fields left out, and every series). Two builds that print the same lines
 # compute the same bits; a refactor that should not change the arithmetic is checked with it.
 # Usage: scripts/fingerprint.sh [WAVESPH] [WORK_DIR]   (defaults: build/release/wavesph, /tmp/wavesph_fingerprint)
 set -euo pipefail
@@ -26,8 +26,11 @@ h = hashlib.sha256()
 last = sorted(glob.glob(d + "/checkpoints/*.h5"), key=os.path.getmtime)[-1]
 with h5py.File(last, "r") as f:
     for k in sorted(f["particles"].keys()):
+        v = f["particles"][k][()]
+        if not v.any():  # a field the scene does not use: two builds agree whether or not they have it
+            continue
         h.update(k.encode())
-        h.update(f["particles"][k][()].tobytes())
+        h.update(v.tobytes())
 for s in sorted(glob.glob(d + "/series/*.csv")):
     h.update(open(s, "rb").read())
 print(f"{name:24s} {h.hexdigest()[:16]}  ({os.path.basename(last)})")

@@ -11,6 +11,7 @@ add_executable(wavesph_unit_tests
   physics/test_linear_waves.cpp
   physics/test_piston.cpp
   physics/test_repulsive_wall.cpp
+  physics/test_dummy_wall.cpp
   physics/test_free_surface.cpp
   physics/test_wave_analysis.cpp
   physics/test_breakwater_formulas.cpp

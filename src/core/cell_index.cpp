@@ -133,7 +133,8 @@ void CellIndex::build_lists(const Particles& s) {
           const int cj = jz * grid_.nx + jx;
           for (std::uint32_t j = begin_[cj], e = end_[cj]; j < e; ++j) {
             const double dx = x_i - s.x[j], dz = z_i - s.z[j];
-            const bool keep = s.kind[j] != kFluid || dx * dx + dz * dz < cell2;
+            // A repulsive wall particle (wall_type 0) acts through its normal distance: kept at any distance.
+            const bool keep = ((s.kind[j] != kFluid) & (s.wall_type[j] == 0)) | (dx * dx + dz * dz < cell2);
             out[std::min(count, cap)] = j;
             count += keep;
           }

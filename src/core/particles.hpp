@@ -46,6 +46,11 @@ struct Particles {
   std::vector<double> wall_db;     // wall particle spacing Δb [m]
   std::vector<double> wall_eps_z;  // depth factor ε(z) of the repulsive force [-]
   std::vector<double> wall_eps_p;  // 1: ε follows the fluid particle's pressure where that is larger, else 0 [-]
+  // The index of the wall's type in physics/wall_set.hpp's `Walls` (0: repulsive, the default; a wall of
+  // type 0 acts through its normal distance, so the neighbour lists hold it at any distance in the 3×3
+  // cells, the others within one cell side like the fluid).
+  std::vector<std::uint8_t> wall_type;
+  std::vector<double> wall_offset;  // x offset of a paddle particle from the paddle's face (its inner layers) [m]
   // Derived quantities and rates, recomputed in every force evaluation.
   std::vector<double> p;           // pressure [Pa]
   std::vector<double> c;           // sound speed [m/s]
@@ -103,6 +108,8 @@ struct Particles {
     v("wall_db", s.wall_db, kState);
     v("wall_eps_z", s.wall_eps_z, kState);
     v("wall_eps_p", s.wall_eps_p, kState);
+    v("wall_type", s.wall_type, kState | kOutput);
+    v("wall_offset", s.wall_offset, kState);
     v("p", s.p, kScratch | kOutput);
     v("c", s.c, kScratch);
     v("p_rho2", s.p_rho2, kScratch);

@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "physics/linear_waves.hpp"
 #include "physics/solver_registry.hpp"
+#include "physics/wall_set.hpp"
 
 namespace wavesph {
 
@@ -126,11 +127,27 @@ void read_geometry(TomlSection sec, Case& c) {
     WallSpec spec;
     spec.name = w.text("name", fmt::format("wall{}", c.walls.size() + 1));
     spec.closed = w.flag("closed", false);
-    w.upgrade_flag("depth_factor", "still_water", "none");  // a boolean in earlier versions (true: the default)
-    const std::string factor = w.choice("depth_factor", kDepthFactorNames, "still_water");
-    // kDepthFactorNames lists the enum's values in its order.
-    spec.depth_factor = static_cast<WallSpec::DepthFactor>(
-        std::find(std::begin(kDepthFactorNames), std::end(kDepthFactorNames), factor) - std::begin(kDepthFactorNames));
+    const std::string type = w.choice("type", kWallTypeNames, kWallTypeNames[kRepulsiveWallType]);
+    spec.type = static_cast<std::uint8_t>(std::find(kWallTypeNames.begin(), kWallTypeNames.end(), type) -
+                                          kWallTypeNames.begin());
+    if (spec.type == kRepulsiveWallType) {
+      if (w.has("layers")) {
+        w.fail("layers", "applies to dummy-particle walls only (type = \"dummy_free_slip\" or \"dummy_no_slip\")");
+      }
+      w.upgrade_flag("depth_factor", "still_water", "none");  // a boolean in earlier versions (true: the default)
+      const std::string factor = w.choice("depth_factor", kDepthFactorNames, "still_water");
+      // kDepthFactorNames lists the enum's values in its order.
+      spec.depth_factor = static_cast<WallSpec::DepthFactor>(std::find(std::begin(kDepthFactorNames),
+                                                                       std::end(kDepthFactorNames), factor) -
+                                                             std::begin(kDepthFactorNames));
+    } else {
+      if (w.has("depth_factor")) {
+        w.fail("depth_factor", fmt::format("applies to repulsive walls only, not to type '{}'", type));
+      }
+      spec.layers = static_cast<int>(w.integer("layers", 0));
+      w.check(spec.layers >= 0 && spec.layers <= 20, "layers",
+              "must be between 1 and 20 (0: as many as the kernel's 2h needs)");
+    }
     spec.points = w.points("points", 2);
     read_polyline(w, spec.points, spec.closed, "points");
     spec.where = w.where();
@@ -202,6 +219,9 @@ void read_breakwater(TomlSection sec, Case& c) {
   b.caisson_width = sec.real("caisson_width", 0.30);
   sec.check(b.caisson_width >= 2.0 * c.sph.h, "caisson_width",
             fmt::format("must be ≥ 2h = {:.4g} m (the crest must hold off the water passing over it) [m]", 2.0 * c.sph.h));
+  const std::string wall_type = sec.choice("wall_type", kWallTypeNames, kWallTypeNames[kRepulsiveWallType]);
+  b.wall_type = static_cast<std::uint8_t>(std::find(kWallTypeNames.begin(), kWallTypeNames.end(), wall_type) -
+                                          kWallTypeNames.begin());
   constexpr std::string_view kBerms[] = {"mid_mound", "crest"};
   b.berm_at_mid_mound = sec.choice("equivalent_berm", kBerms, "mid_mound") == "mid_mound";
 
@@ -232,9 +252,11 @@ void read_breakwater(TomlSection sec, Case& c) {
   }
   // The mound: up the slope and along the berm to the face (fluid above, on the left going +x).
   c.walls.push_back({"mound", {{b.toe_x, b.bed_z}, {b.slope_top_x(), b.berm_z()}, {b.face_x, b.berm_z()}}, false, b.where});
+  c.walls.back().type = b.wall_type;
   // The caisson: up its face and along its crest to the back edge. Its back face is never wetted (beyond
   // the back edge is the lee, where overtopping water leaves), so it is not drawn.
   c.walls.push_back({"caisson", {{b.face_x, b.berm_z()}, {b.face_x, b.crest_z}, {b.back_x(), b.crest_z}}, false, b.where});
+  c.walls.back().type = b.wall_type;
   c.breakwater = b;
 }
 

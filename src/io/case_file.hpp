@@ -3,6 +3,7 @@
 // written into the run directory. The keys are documented in cases/README.md.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ struct WallSpec {
   // (repulsive_wall.hpp); kPressureOnly the fluid particle's pressure alone, for flows without a still-water
   // level (the dam break); kNone ε(z) = 1 over the whole wall.
   enum class DepthFactor { kStillWater, kPressure, kPressureOnly, kNone } depth_factor = DepthFactor::kStillWater;
+  // The wall's type: its index in physics/wall_set.hpp's Walls (0: repulsive particles, DESIGN.md §2; the
+  // others dummy particles with the pressure extrapolated from the fluid, physics/dummy_wall.hpp).
+  std::uint8_t type = 0;
+  int layers = 0;  // dummy walls: rows of particles behind the wall line; 0 = enough for the kernel's 2h
 };
 
 struct FluidSpec {
@@ -71,6 +76,7 @@ struct BreakwaterSpec {
   double crest_z = 0;           // the caisson's crest [m]
   double caisson_width = 0;     // from the face to the back edge, the start of the lee [m]
   bool berm_at_mid_mound = true;  // PROVERBS' B_eq: the berm width at mid-mound height, or at the crest
+  std::uint8_t wall_type = 0;   // the type of the mound's and the caisson's walls (WallSpec::type)
   double l_int = 0, d_int = 0, dy = 0;  // control volumes of the force integrator [m] (physics/caisson_force.hpp)
   struct Volumes {
     double l_int, d_int, dy;

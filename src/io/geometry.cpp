@@ -7,8 +7,11 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -16,6 +19,7 @@
 #include "physics/eos.hpp"
 #include "physics/repulsive_wall.hpp"
 #include "physics/solver_registry.hpp"
+#include "physics/wall_set.hpp"
 
 namespace wavesph {
 
@@ -77,6 +81,13 @@ std::optional<double> available_memory() {
   return std::nullopt;
 }
 
+// Rows a dummy wall needs: the fluid's first row stands about dx from the wall line, and its kernel reaches
+// 2h, so the layers go at least 2h − dx/2 behind the line.
+int dummy_layers(const WallSpec& w, double dx, double h) {
+  if (w.layers > 0) return w.layers;
+  return 1 + static_cast<int>(std::floor((2.0 * h - 0.5 * dx) / dx + 1e-9));
+}
+
 // Refuses, before any particle is made, a dx that would make more particles than a particle id (32 bits)
 // can number or than the machine's memory holds. The count is an estimate from above: each fluid
 // region's area over dx² (a below_level region's box within the walls) and the walls' length over Δb.
@@ -98,8 +109,10 @@ void check_particle_count(const Case& c, const Box& walls) {
     n += area / (dx * dx);
   }
   for (const WallSpec& w : c.walls) {
+    const int layers = w.type == kRepulsiveWallType ? 1 : dummy_layers(w, dx, c.sph.h);
     for (std::size_t k = 0; k + 1 < w.points.size(); ++k) {
-      n += std::hypot(w.points[k + 1][0] - w.points[k][0], w.points[k + 1][1] - w.points[k][1]) / c.wall_spacing + 1;
+      n += layers *
+           (std::hypot(w.points[k + 1][0] - w.points[k][0], w.points[k + 1][1] - w.points[k][1]) / c.wall_spacing + 1);
     }
   }
   constexpr double kMaxId = std::numeric_limits<std::uint32_t>::max();
@@ -152,6 +165,133 @@ void add_wall(Particles& s, const WallSpec& w, Kind kind, double db_target, doub
     // Δb: the mean of the two adjacent spacings (they differ only where segments meet).
     const double before = (first ? spacing[i] : spacing[(i + n - 1) % n]);
     s.wall_db[j] = 0.5 * (before + spacing[i]);
+  }
+}
+
+// Wall particles already placed, by cell of side `cell`: a dummy wall's layers leave out a point that falls
+// within `cell` of one (where the layers of two walls meet, or behind a convex corner where a wall's own
+// layers converge), so that no volume is counted twice.
+class PlacedWallPoints {
+ public:
+  explicit PlacedWallPoints(double cell) : cell_(cell) {}
+  bool near(double x, double z) const {
+    const long cx = key(x), cz = key(z);
+    for (long jz = cz - 1; jz <= cz + 1; ++jz) {
+      for (long jx = cx - 1; jx <= cx + 1; ++jx) {
+        const auto it = cells_.find({jx, jz});
+        if (it == cells_.end()) continue;
+        for (const Point& p : it->second) {
+          if (std::hypot(p[0] - x, p[1] - z) < cell_) return true;
+        }
+      }
+    }
+    return false;
+  }
+  void add(double x, double z) { cells_[{key(x), key(z)}].push_back({x, z}); }
+
+ private:
+  long key(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+  double cell_;
+  std::map<std::pair<long, long>, std::vector<Point>> cells_;
+};
+
+// A vertex where a wall turns towards the fluid (the fluid on its left: the normal turns left), with the
+// normals of the segments before and after it: a corner of the water's side, such as the flume's bed and end
+// wall, or the berm and the caisson's face.
+struct Corner {
+  Point at;
+  double n1x, n1z, n2x, n2z;
+};
+
+void segment_normal(const WallSpec& w, std::size_t k, double& nx, double& nz) {
+  const double ex = w.points[k + 1][0] - w.points[k][0], ez = w.points[k + 1][1] - w.points[k][1];
+  const double len = std::hypot(ex, ez);
+  nx = -ez / len;
+  nz = ex / len;
+}
+
+// The corners of wall w: its own interior vertices (every vertex of a closed one) and, for an open one, its
+// first point where an earlier wall of the list ends.
+std::vector<Corner> wall_corners(const std::vector<WallSpec>& walls, std::size_t iw) {
+  const WallSpec& w = walls[iw];
+  std::vector<Corner> corners;
+  auto add = [&](const Point& at, const WallSpec& wa, std::size_t ka, std::size_t kb) {
+    Corner c{at, 0, 0, 0, 0};
+    segment_normal(wa, ka, c.n1x, c.n1z);
+    segment_normal(w, kb, c.n2x, c.n2z);
+    if (c.n1x * c.n2z - c.n1z * c.n2x > 1e-9) corners.push_back(c);
+  };
+  const std::size_t nseg = w.points.size() - 1;
+  for (std::size_t k = 0; k < nseg; ++k) {
+    if (k > 0 || w.closed) add(w.points[k], w, k == 0 ? nseg - 1 : k - 1, k);
+  }
+  if (!w.closed) {
+    for (std::size_t j = 0; j < iw; ++j) {
+      const WallSpec& o = walls[j];
+      if (!o.closed && o.points.back() == w.points.front()) add(w.points.front(), o, o.points.size() - 2, 0);
+    }
+  }
+  return corners;
+}
+
+// The rows of a dummy wall (physics/dummy_wall.hpp): the particles [first, end) of s are its row on the
+// wall line; each gets `layers − 1` more behind it, dx apart along its inward normal −n, with the row's
+// normal and spacing, the mass ρ0 Δb dx, and (a paddle's) the x offset from the face. At a corner the layers
+// of the two segments leave a wedge behind it empty; there the corner gets the lattice r − i dx n₁ − j dx n₂
+// (i, j < layers, no deeper behind either segment than the rows) of the two segments' normals instead of its
+// own row's layers. Points within half a spacing
+// of a wall particle already placed are left out, the row's own included.
+void add_dummy_layers(Particles& s, std::size_t first, const WallSpec& w, const std::vector<Corner>& corners,
+                      int layers, double dx, double rho0, PlacedWallPoints& placed) {
+  auto at_corner = [&](double x, double z) {
+    for (const Corner& c : corners) {
+      if (std::hypot(c.at[0] - x, c.at[1] - z) < 1e-9 * dx) return true;
+    }
+    return false;
+  };
+  const std::size_t end = s.size();
+  Particles row;
+  for (std::size_t r = first; r < end; ++r) {
+    if (placed.near(s.x[r], s.z[r])) continue;
+    const std::size_t j = row.push(static_cast<Kind>(s.kind[r]), s.x[r], s.z[r], 0.0, rho0);
+    row.nx[j] = s.nx[r];
+    row.nz[j] = s.nz[r];
+    row.wall_db[j] = s.wall_db[r];
+  }
+  const Kind kind = static_cast<Kind>(s.kind[first]);
+  const double db = s.wall_db[first];
+  s.resize(first);
+  auto place = [&](double x, double z, double nx, double nz, double db_row, double x_row) {
+    const std::size_t j = s.push(kind, x, z, rho0 * db_row * dx, rho0);
+    s.nx[j] = nx;
+    s.nz[j] = nz;
+    s.wall_db[j] = db_row;
+    s.wall_type[j] = w.type;
+    s.wall_offset[j] = x - x_row;
+    placed.add(x, z);
+  };
+  for (std::size_t r = 0; r < row.size(); ++r) place(row.x[r], row.z[r], row.nx[r], row.nz[r], row.wall_db[r], row.x[r]);
+  for (int k = 1; k < layers; ++k) {
+    for (std::size_t r = 0; r < row.size(); ++r) {
+      if (at_corner(row.x[r], row.z[r])) continue;
+      const double x = row.x[r] - k * dx * row.nx[r], z = row.z[r] - k * dx * row.nz[r];
+      if (!placed.near(x, z)) place(x, z, row.nx[r], row.nz[r], row.wall_db[r], row.x[r]);
+    }
+  }
+  for (const Corner& c : corners) {
+    // The corner's normal: the mean of the two segments' (as the row's particle there has it).
+    const double mx = c.n1x + c.n2x, mz = c.n1z + c.n2z, ml = std::hypot(mx, mz);
+    for (int i = 0; i < layers; ++i) {
+      for (int j = i == 0 ? 1 : 0; j < layers; ++j) {
+        const double ox = -dx * (i * c.n1x + j * c.n2x), oz = -dx * (i * c.n1z + j * c.n2z);
+        // No deeper behind either segment than its rows reach (where the wall turns by less than 90°, the
+        // lattice of the two normals goes deeper than that).
+        const double deepest = (layers - 1 + 0.25) * dx;
+        if (-(ox * c.n1x + oz * c.n1z) > deepest || -(ox * c.n2x + oz * c.n2z) > deepest) continue;
+        const double x = c.at[0] + ox, z = c.at[1] + oz;
+        if (!placed.near(x, z)) place(x, z, mx / ml, mz / ml, db, c.at[0]);
+      }
+    }
   }
 }
 
@@ -293,12 +433,19 @@ Scene build_scene(const Case& c) {
   sc.n_fluid = sc.particles.size();
 
   const double wall_mass = c.sph.rho0 * dx * dx;
-  for (const WallSpec& w : c.walls) {
+  PlacedWallPoints dummy_points(0.5 * std::min(dx, c.wall_spacing));
+  for (std::size_t iw = 0; iw < c.walls.size(); ++iw) {
+    const WallSpec& w = c.walls[iw];
     const bool paddle = c.wavemaker && c.wavemaker->wall == w.name;
     const bool caisson = c.breakwater && w.name == "caisson";
     const std::size_t first = sc.particles.size();
     add_wall(sc.particles, w, paddle ? Kind::kPiston : caisson ? Kind::kCaisson : Kind::kWall, c.wall_spacing,
              wall_mass, c.sph.rho0);
+    if (w.type != kRepulsiveWallType) {
+      add_dummy_layers(sc.particles, first, w, wall_corners(c.walls, iw), dummy_layers(w, dx, c.sph.h), dx, c.sph.rho0,
+                       dummy_points);
+      continue;
+    }
     using F = WallSpec::DepthFactor;
     const bool follows_pressure = w.depth_factor == F::kPressure || w.depth_factor == F::kPressureOnly;
     for (std::size_t k = first; k < sc.particles.size(); ++k) {

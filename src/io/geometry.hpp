@@ -1,5 +1,5 @@
-// From a validated case to particles: walls as rows of repulsive particles along the polylines (normals
-// from their neighbours along the wall), fluid on a square lattice at dx with hydrostatic density
+// From a validated case to particles: walls as rows of particles along the polylines (normals from their
+// neighbours along the wall; a dummy-particle wall has more rows behind it, physics/dummy_wall.hpp), fluid on a square lattice at dx with hydrostatic density
 // (DESIGN.md §2, "Initial state"). Geometry errors (fluid outside the walls…) are InputErrors naming the
 // table they come from.
 #pragma once

@@ -3,6 +3,7 @@
 // DESIGN.md §2: r_ab = r_a − r_b, v_ab = v_a − v_b, ∇_a W_ab = F_ab r_ab.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -38,6 +39,23 @@ struct FluidPair {
   double m_j;       // m_b [kg]
   double rho_j;     // ρ_b [kg/m³]
   double inv_rr;    // 1/((ρ_a + ρ_b)(|r_ab|² + η²)): the pair's one division [m³/kg/m²]
+};
+
+// Fluid particle a seen from wall particle j of a pair q (r_aj = q.dx, q.dz) in the wall's frame: the distance
+// ψ along the wall's normal n (into the fluid) and ξ along t = (n_z, −n_x), and the wall's spacing Δb.
+struct WallFrame {
+  double nx, nz;  // n [-]
+  double psi;     // ψ = r_aj·n [m]
+  double xi;      // ξ = r_aj·t [m]
+  double db;      // Δb [m]
+
+  static WallFrame of(const Pair& q, const Particles& s) {
+    const double nx = s.nx[q.j], nz = s.nz[q.j];
+    return {nx, nz, q.dx * nx + q.dz * nz, q.dx * nz - q.dz * nx, s.wall_db[q.j]};
+  }
+  // a is behind the wall, inside the footprint of the wall particle (more than half a spacing behind it,
+  // less than two_h, within half a spacing along it): it has leaked through.
+  bool behind(double two_h) const { return psi < -0.5 * db && psi > -two_h && std::abs(xi) < 0.5 * db; }
 };
 
 // Particle a's sums over its pairs.

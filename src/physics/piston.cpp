@@ -32,6 +32,20 @@ double Piston::target_velocity(double t) const {
   return half_stroke_ * (w * std::cos(w * t) * ramp(t) + std::sin(w * t) * dr);
 }
 
+double Piston::target_acceleration(double t) const {
+  const double w = p_.wave.omega;
+  double r = 1, dr = 0, ddr = 0;
+  if (p_.ramp > 0) {
+    const double a = kRampRate / p_.ramp;
+    const double th = std::tanh(a * t);
+    r = th;
+    dr = a * (1.0 - th * th);
+    ddr = -2.0 * a * th * dr;
+  }
+  const double s = std::sin(w * t), c = std::cos(w * t);
+  return half_stroke_ * (-w * w * s * r + 2.0 * w * c * dr + s * ddr);
+}
+
 double Piston::target_eta(double t) const {
   return 0.5 * p_.wave.height * std::cos(p_.wave.omega * t - p_.wave.k * p_.gauge_offset) * ramp(t);
 }
@@ -60,6 +74,8 @@ void Piston::begin_step(double t, double dt_last, double eta_measured) {
 double Piston::position(double t) const { return target_position(t) + st_.correction + (t - st_.t) * st_.u_c; }
 
 double Piston::velocity(double t) const { return target_velocity(t) + st_.u_c; }
+
+double Piston::acceleration(double t) const { return target_acceleration(t); }
 
 void Piston::end_step(double t_next) {
   st_.correction += (t_next - st_.t) * st_.u_c;

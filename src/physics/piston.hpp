@@ -79,6 +79,7 @@ class Piston {
   double ramp(double t) const;
   double target_position(double t) const;
   double target_velocity(double t) const;
+  double target_acceleration(double t) const;
   double target_eta(double t) const;  // at the gauge
 
   // Starts the step at t with η_SPH measured at gauge_x() (dt_last: the previous step's length, over which
@@ -87,6 +88,8 @@ class Piston {
   // Position and velocity at a time t within the current step.
   double position(double t) const;
   double velocity(double t) const;
+  // Acceleration within the current step: the target's (the correction velocity is constant over a step).
+  double acceleration(double t) const;
   // Ends the step at t_next: the correction integrated over it.
   void end_step(double t_next);
 

@@ -96,15 +96,13 @@ struct RepulsiveWall {
   void add_pair(const FluidSelf& a, const Pair& q, const Particles& s, const Kernel& kernel, bool track_caisson,
                 PairSums& sums) const {
     const std::uint32_t j = q.j;
-    const double nx = s.nx[j], nz = s.nz[j];
-    const double psi = q.dx * nx + q.dz * nz;
-    const double xi = q.dx * nz - q.dz * nx;  // along t = (n_z, −n_x)
-    const double db = s.wall_db[j];
+    const WallFrame w = WallFrame::of(q, s);
+    const double nx = w.nx, nz = w.nz, psi = w.psi;
     if (psi > 0.0) {
       const double dvx = a.vx - s.vx[j], dvz = a.vz - s.vz[j];
       const double vk2 = s.vx[j] * s.vx[j] + s.vz[j] * s.vz[j];
       const double eps_z = pressure_depth_factor(s.wall_eps_z[j], s.wall_eps_p[j], a.p, inv_rho_g_d);
-      const double f = magnitude(psi, xi, db, a.c, eps_z, dvx * nx + dvz * nz, vk2);
+      const double f = magnitude(psi, w.xi, w.db, a.c, eps_z, dvx * nx + dvz * nz, vk2);
       sums.ax += f * nx;
       sums.az += f * nz;
       if (track_caisson && s.kind[j] == static_cast<std::uint8_t>(Kind::kCaisson)) sums.ax_caisson += f * nx;
@@ -114,7 +112,7 @@ struct RepulsiveWall {
         sums.ax += lam * dvx;
         sums.az += lam * dvz;
       }
-    } else if (psi < -0.5 * db && psi > -two_h && std::abs(xi) < 0.5 * db) {
+    } else if (w.behind(two_h)) {
       sums.leak = true;
     }
   }

@@ -6,13 +6,13 @@
 //    plain gradient ∇_a W_ab also under kKgc]
 //   momentum     dv_a/dt = −Σ_b m_b (P_a/ρ_a² + P_b/ρ_b² [+ Π_ab]) ∇_a W_ab        (Monaghan 1992, eq. 3.3)
 //   [kKgc: continuity and the pressure part with ∇̃_a W_ab = ½(c_a + c_b)∇_a W_ab, kernel_correction.hpp]
-//                          [+ laminar] [+ SPS] + Σ_k f_ak (repulsive walls) + g
+//                          [+ laminar] [+ SPS] + the walls' terms + g
 //   XSPH         dr_a/dt = v_a + ε Σ_b m_b v_ba W_ab / ρ̄_ab                       (Monaghan 1989)
 //   time step    Δt = CFL·min(min_a √(h/|f_a|), min_a h/(c0 + max_b |μ_ab|))      (Monaghan & Kos 1999)
-// Sums over b run over fluid neighbours only; wall particles act only through the wall's own term.
+// Sums over b run over fluid neighbours only; wall particles act only through their wall type's term.
 // The pairs come from the one traversal (core/pair_loop.hpp); each fluid pair is set up once as a
 // FluidPair (pair_record.hpp) and handed to the terms: continuity and pressure here, the viscosity's terms
-// in its model (viscosity.hpp), the wall's in the wall type (repulsive_wall.hpp).
+// in its model (viscosity.hpp), the wall's in the wall type of the particle (wall_set.hpp: repulsive_wall.hpp, dummy_wall.hpp).
 // What the case does not name is not compiled in (Kernel, Viscosity, kXsph, kKgc and Wall are policies).
 // The density diffusion is chosen once per evaluation: the pair loop is compiled with and without it.
 #pragma once
@@ -36,6 +36,7 @@
 #include "physics/sph_params.hpp"
 #include "physics/sps.hpp"
 #include "physics/viscosity.hpp"
+#include "physics/wall_set.hpp"
 
 namespace wavesph {
 
@@ -46,7 +47,7 @@ struct ForceResult {
   double pair_seconds = 0;   // wall-clock time of the pair loop [s]
 };
 
-template <class Kernel, class Viscosity, bool kXsph, bool kKgc = false, class Wall = RepulsiveWall>
+template <class Kernel, class Viscosity, bool kXsph, bool kKgc = false, class Wall = Walls>
 class WcsphForces {
  public:
   WcsphForces(const SphParams& prm, const Viscosity& visc)
@@ -60,6 +61,12 @@ class WcsphForces {
 
   // Records, per fluid particle, the caisson's share of the repulsion (Particles::ax_caisson).
   void track_caisson(bool on) { track_caisson_ = on; }
+  // The wall types the scene has (a bit per index of Walls; wall_types_present): the others' set-up is
+  // skipped. All by default.
+  void wall_types(unsigned present) { wall_types_ = present; }
+  // The paddle's acceleration at the time of the next evaluation, for walls that extrapolate the pressure
+  // onto their particles [m/s²].
+  void piston_acceleration(double ax) const { piston_ax_ = ax; }
 
   const Kernel& kernel() const { return kernel_; }
   const TaitEos& eos() const { return eos_; }
@@ -77,6 +84,7 @@ class WcsphForces {
     ForceResult res;
     PhaseTimer pre(res.pre_seconds);
     update_pressure(s, eos_);
+    wall_.prepare(s, cells, kernel_, eos_, piston_ax_, wall_types_);
     if constexpr (kKgc) correction_.compute(s, cells, kernel_, prm_.kernel_correction_x_min);
     if constexpr (kDiffusion) diffusion_.compute(s, cells, kernel_, eos_);
     pre.stop();
@@ -178,6 +186,8 @@ class WcsphForces {
   TaitEos eos_;
   SphParams prm_;
   bool track_caisson_ = false;
+  unsigned wall_types_ = ~0u;
+  mutable double piston_ax_ = 0;
   // c_a of the current evaluation, filled at its start (scratch: it holds no state).
   struct NoCorrection {};
   [[no_unique_address]] mutable std::conditional_t<kKgc, KernelCorrection, NoCorrection> correction_;

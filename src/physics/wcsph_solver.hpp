@@ -38,6 +38,7 @@ class WcsphSolver final : public Stepper {
     verlet_ = prm.integrator == "verlet";
     forces_.track_caisson(std::find(s_.kind.begin(), s_.kind.end(), static_cast<std::uint8_t>(Kind::kCaisson)) !=
                           s_.kind.end());
+    forces_.wall_types(wall_types_present(s_));
     // So that surface_level can be asked before the first step; refuses an escaped particle. What it
     // removes is counted at the first step, as the step's own sort would have (a resumed run gives the
     // same counts as a straight one).
@@ -83,6 +84,7 @@ class WcsphSolver final : public Stepper {
       shepard_filter(s_, cells_, forces_.kernel(), prm_.shepard, rho_buf_);
     }
     if (piston_) start_piston(clock);
+    if (piston_) forces_.piston_acceleration(piston_->acceleration(clock.t));
     const ForceResult first = evaluate(clock);
     double dt = clock.dt_next > 0 ? clock.dt_next : first.dt;
     dt = std::min(dt, dt_max);
@@ -94,6 +96,7 @@ class WcsphSolver final : public Stepper {
       double disp = pc_predict(s_, dt, advection());
       if (piston_) disp = std::max(disp, move_piston(clock.t + 0.5 * dt));
       if (2.0 * disp > kCellSkin * prm_.h) sort(clock);
+      if (piston_) forces_.piston_acceleration(piston_->acceleration(clock.t + 0.5 * dt));
       const ForceResult second = evaluate(clock);
       dt_next = std::min(dt_next, second.dt);
       pc_correct(s_, dt, advection());
@@ -122,7 +125,8 @@ class WcsphSolver final : public Stepper {
     move_piston(clock.t);
   }
 
-  // Puts the paddle's particles at X(t) with velocity U(t); returns how far they moved [m].
+  // Puts the paddle's particles at X(t) (plus their layer's offset) with velocity U(t); returns how far they
+  // moved [m].
   double move_piston(double t) {
     const double x = piston_->position(t), u = piston_->velocity(t);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s_.size());
@@ -130,8 +134,9 @@ class WcsphSolver final : public Stepper {
 #pragma omp parallel for schedule(static) reduction(max : moved)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (s_.kind[i] != static_cast<std::uint8_t>(Kind::kPiston)) continue;
-      moved = std::max(moved, std::abs(x - s_.x[i]));
-      s_.x[i] = x;
+      const double x_i = x + s_.wall_offset[i];  // the paddle's face, or one of its inner layers
+      moved = std::max(moved, std::abs(x_i - s_.x[i]));
+      s_.x[i] = x_i;
       s_.vx[i] = u;
     }
     return moved;

@@ -70,6 +70,24 @@ TEST_F(Restart, ResumedTwiceFromTheMiddleOfAnInterval) {
   expect_same_outputs(straight(), out("restart_thirds"), kSeries);
 }
 
+TEST(RestartDummyWalls, HalfAndResumeOnTwoThreadsGiveTheSameBitsAsOneRunOnOne) {
+  // Every wall of dummy particles (physics/dummy_wall.hpp): the bed and the paddle no-slip, the mound and
+  // the caisson free-slip. Their pressures are extrapolated from the fluid before every evaluation and the
+  // paddle's layers move with it; the second half on two threads also checks the thread-count identity.
+  auto dummy = [] {
+    return load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml",
+                     {"resolution.dx=0.03", "checkpoint.interval=0.02", "checkpoint.keep=3",
+                      "output.snapshot_interval=0.01", "geometry.wall[0].type=\"dummy_no_slip\"",
+                      "geometry.wall[1].type=\"dummy_no_slip\"", "breakwater.wall_type=\"dummy_free_slip\""});
+  };
+  run_quiet(dummy(), "restart_dummy_straight", 1, 2 * kHalf);
+  run_quiet(dummy(), "restart_dummy_halves", 1, kHalf);
+  const RunSummary second = resume_quiet(out("restart_dummy_halves"), 2, kHalf);
+  EXPECT_EQ(second.threads, 2);
+  EXPECT_EQ(second.clock.step, 2 * kHalf);
+  expect_same_outputs(out("restart_dummy_straight"), out("restart_dummy_halves"), kSeries);
+}
+
 TEST(RestartVerlet, HalfAndResumeGiveTheSameBitsAsOneRun) {
   // The Verlet integrator: its history (vx0, vz0, rho0) and its forward step every 50 steps.
   std::vector<std::string> sets{"resolution.dx=0.03", "checkpoint.interval=0", "output.snapshot_interval=0.01",

@@ -16,23 +16,29 @@ namespace {
 
 using namespace wavesph::testing;
 
-// One 2 s run per test process, shared by the checks below (ctest runs each test in its own process, so
+// One run per test process, shared by the checks below (ctest runs each test in its own process, so
 // the enabled checks are one test).
 struct StillTankRun {
-  Case c = shipped_case("still_tank");
-  RunSummary summary = run_quiet(c, "still_tank", 0);  // throws if a particle goes through a wall
-  std::string dir = std::string(WAVESPH_TEST_OUTPUT) + "/still_tank";
+  StillTankRun(const std::string& name, const std::vector<std::string>& sets, double end_time)
+      : c(shipped_case("still_tank", sets)),
+        summary(run_quiet(c, name, 0)),  // throws if a particle goes through a wall
+        dir(std::string(WAVESPH_TEST_OUTPUT) + "/" + name),
+        end(end_time) {}
+  Case c;
+  RunSummary summary;
+  std::string dir;
+  double end;
 };
 const StillTankRun& still_tank() {
-  static const StillTankRun run;
+  static const StillTankRun run("still_tank", {}, 2.0);
   return run;
 }
 
 void check_no_particle_through_a_wall(const StillTankRun& r) {
-  ASSERT_NEAR(r.summary.clock.t, 2.0, 1e-12);
+  ASSERT_NEAR(r.summary.clock.t, r.end, 1e-12);
   EXPECT_EQ(r.summary.clock.n_lost, 0u);
   const std::string last = snapshots(r.dir).back();
-  ASSERT_NEAR(read_snapshot_time(last), 2.0, 1e-12);
+  ASSERT_NEAR(read_snapshot_time(last), r.end, 1e-12);
   const auto x = read_snapshot_field(last, "x"), z = read_snapshot_field(last, "z");
   const auto kind = read_snapshot_field(last, "kind");
   std::size_t n_fluid = 0;
@@ -84,7 +90,7 @@ void check_kinetic_energy_decays(const StillTankRun& r) {
 // z′ = z − dx/2 measured from the bottom of the water (1.25 % of ρgd above ρg(d − z)). Each particle is
 // compared with the reference at its own height: the rows of a settled tank are not at the lattice heights,
 // and a layer compared with ρg(d − z) at its nominal height is off by up to 1 % of ρgd.
-void check_pressure_is_hydrostatic(const StillTankRun& r) {
+void check_pressure_is_hydrostatic(const StillTankRun& r, double tolerance) {
   const std::string last = snapshots(r.dir).back();
   const double d = 0.40, rho0 = 1000.0, g = 9.81, dx = r.c.sph.dx, h = r.c.sph.h;
   const double z_surface = d + 0.5 * dx;
@@ -93,8 +99,8 @@ void check_pressure_is_hydrostatic(const StillTankRun& r) {
   const auto p = read_snapshot_field(last, "p"), kind = read_snapshot_field(last, "kind");
   // Pressure error averaged over layers dx thick in the middle of the tank (≥ 0.1 m = 7.7 h from the side
   // walls, away from the corners), from 2h above the bed's wall particles to 2h below the surface (one
-  // kernel support from both: the kernel is whole and the wall force does not reach). Tolerance: 2 % of
-  // the bed pressure ρgd.
+  // kernel support from both: the kernel is whole and the wall force does not reach). Tolerance (a fraction of
+  // the bed pressure ρgd) by the caller.
   double worst = 0, worst_local = 0;
   for (double z_lo = 2 * h; z_lo + dx <= z_surface - 2 * h + 1e-12; z_lo += dx) {
     double sum_err = 0, sum_ref = 0;
@@ -110,7 +116,7 @@ void check_pressure_is_hydrostatic(const StillTankRun& r) {
     const double err = sum_err / n / (rho0 * g * d);
     worst = std::max(worst, std::abs(err));
     worst_local = std::max(worst_local, std::abs(sum_err / sum_ref));
-    EXPECT_LT(std::abs(err), 0.02) << "z in [" << z_lo << ", " << z_lo + dx << "): P − ρg(d + dx/2 − z) = "
+    EXPECT_LT(std::abs(err), tolerance) << "z in [" << z_lo << ", " << z_lo + dx << "): P − ρg(d + dx/2 − z) = "
                                    << sum_err / n << " Pa";
   }
   std::printf("[still tank] largest pressure error: %.2f %% of rho*g*d (%.2f %% of the local rho*g*(d - z'))\n",
@@ -122,8 +128,23 @@ TEST(StillTank, HydrostaticNoParticleThroughAWallKineticEnergyDecays) {
   const StillTankRun& r = still_tank();
   check_no_particle_through_a_wall(r);
   check_kinetic_energy_decays(r);
-  check_pressure_is_hydrostatic(r);
+  check_pressure_is_hydrostatic(r, 0.02);
 }
+
+// The tank with dummy-particle walls (physics/dummy_wall.hpp), free-slip and no-slip, at dx = 0.02 m (20
+// particles deep): 4 s, well past the start-up transient, with the checks and the tolerance of the
+// repulsive tank above. (Measured: the largest layer error is 0.8–1.0 % at 2–4 s for both slips; it grows to
+// 2.4 % by 10 s, notes/flume_decay.md §11.)
+void check_dummy_tank(const char* type) {
+  const std::string name = std::string("still_tank_") + type;
+  const StillTankRun r(name, {std::string("geometry.wall[0].type=\"") + type + "\"", "resolution.dx=0.02",
+                              "time.end=4", "output.snapshot_interval=1"}, 4.0);
+  check_no_particle_through_a_wall(r);
+  check_pressure_is_hydrostatic(r, 0.02);
+}
+
+TEST(StillTank, DummyFreeSlipWallsHydrostaticNoParticleThroughAWall) { check_dummy_tank("dummy_free_slip"); }
+TEST(StillTank, DummyNoSlipWallsHydrostaticNoParticleThroughAWall) { check_dummy_tank("dummy_no_slip"); }
 
 }  // namespace
 }  // namespace wavesph

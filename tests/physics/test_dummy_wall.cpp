@@ -1,0 +1,258 @@
+// Dummy wall particles (physics/dummy_wall.hpp; Adami, Hu & Adams 2012): the extrapolated pressure is
+// exact for a pressure field that balances gravity and the wall's acceleration, the no-slip velocity
+// mirrors the fluid's, and the force pass's wall terms equal a plain O(N²) sum written from the paper.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "core/cell_index.hpp"
+#include "physics/dummy_wall.hpp"
+#include "physics/fluid_state.hpp"
+#include "physics/kernels.hpp"
+#include "physics/solver_registry.hpp"
+#include "physics/wall_set.hpp"
+#include "physics/wcsph_forces.hpp"
+
+namespace wavesph {
+namespace {
+
+constexpr double kDx = 0.01, kRho0 = 1000, kG = -9.81, kDepth = 0.1;
+
+SphParams params() {
+  SphParams p;
+  p.dx = kDx;
+  p.h = 0.92 * std::sqrt(2.0) * kDx;
+  p.c0 = 16 * std::sqrt(9.81 * kDepth);
+  p.depth = kDepth;
+  p.z_swl = kDepth;
+  p.nu0 = 1e-3;  // large, so that the viscous terms weigh in the comparison
+  p.wall_nu = 0;
+  return p;
+}
+
+// Fluid on the lattice (i dx, j dx), 0 < x ≤ 0.15, 0 < z ≤ kDepth, jittered by up to `jitter`·dx; under it a
+// bed (z = 0, −dx, −2dx) and at x = 0 a paddle (x = 0, −dx, −2dx, over the fluid's height) of the given wall
+// type; the bed's particles are Kind::kWall, the paddle's Kind::kPiston.
+Particles scene(std::uint8_t type, double jitter, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Particles s;
+  const TaitEos eos(kRho0, params().c0);
+  for (int j = 1; j <= 10; ++j) {
+    for (int i = 1; i <= 15; ++i) {
+      const double z = j * kDx + jitter * kDx * u(rng), x = i * kDx + jitter * kDx * u(rng);
+      const double rho = eos.density(kRho0 * 9.81 * (kDepth - z)) * (1.0 + 1e-3 * jitter * u(rng));
+      const std::size_t k = s.push(Kind::kFluid, x, z, kRho0 * kDx * kDx, rho);
+      s.vx[k] = 0.3 * jitter * u(rng);
+      s.vz[k] = 0.3 * jitter * u(rng);
+    }
+  }
+  auto wall = [&](Kind kind, double x, double z, double nx, double nz) {
+    const std::size_t k = s.push(kind, x, z, kRho0 * kDx * kDx, kRho0);
+    s.nx[k] = nx;
+    s.nz[k] = nz;
+    s.wall_db[k] = kDx;
+    s.wall_type[k] = type;
+  };
+  for (int l = 0; l < 3; ++l) {
+    for (int i = -2; i <= 18; ++i) wall(Kind::kWall, i * kDx, -l * kDx, 0, 1);
+    for (int j = 1; j <= 12; ++j) wall(Kind::kPiston, -l * kDx, j * kDx, 1, 0);
+  }
+  return s;
+}
+
+CellGrid grid() { return wcsph_grid(-0.05, -0.05, 0.25, 0.2, params().h); }
+
+template <Slip kSlip>
+constexpr std::uint8_t type_of() {
+  return kSlip == Slip::kNo ? 2 : 1;
+}
+
+TEST(DummyWall, TypesAreIndexedAsTheSetLists) {
+  EXPECT_EQ(kWallTypeNames[kRepulsiveWallType], "repulsive");
+  EXPECT_EQ(kWallTypeNames[type_of<Slip::kFree>()], DummyFreeSlipWall::kName);
+  EXPECT_EQ(kWallTypeNames[type_of<Slip::kNo>()], DummyNoSlipWall::kName);
+}
+
+// P = a0 + ρ0 (g z − a_x x) satisfies ∇P = ρ0(g − a): the extrapolation (eq. 27) gives it at each wall
+// particle exactly, whatever the fluid's arrangement (a Shepard mean of a linear field is the field at the
+// mean position, and the gravity term carries it from there to the wall particle).
+TEST(DummyWall, PressureOfABalancedLinearFieldIsExtrapolatedExactly) {
+  const SphParams prm = params();
+  const QuadraticKernel kernel(prm.h);
+  const TaitEos eos(kRho0, prm.c0);
+  const DummyFreeSlipWall wall = DummyFreeSlipWall::from(prm);
+  for (double a_x : {0.0, 2.5}) {
+    Particles s = scene(type_of<Slip::kFree>(), 0.3, 7);
+    CellIndex cells;
+    cells.sort(s, grid());
+    update_pressure(s, eos);
+    const double a0 = 1234.5;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.kind[i] != 0) continue;
+      s.rho[i] = kRho0;
+      s.p[i] = a0 + kRho0 * (kG * s.z[i] - a_x * s.x[i]);
+    }
+    wall.prepare(s, cells, kernel, eos, a_x, type_of<Slip::kFree>());
+    int checked = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.kind[i] == 0) continue;
+      bool has_fluid = false;
+      for (std::size_t j = 0; j < s.size(); ++j) {
+        has_fluid |= s.kind[j] == 0 && std::hypot(s.x[i] - s.x[j], s.z[i] - s.z[j]) < 2 * prm.h;
+      }
+      const bool moves = s.kind[i] == static_cast<std::uint8_t>(Kind::kPiston);
+      const double expected = !has_fluid ? 0.0 : a0 + kRho0 * (kG * s.z[i] - (moves ? a_x : 0.0) * s.x[i]);
+      if (a_x != 0.0 && !moves) continue;  // the bed does not move: the field balances only the paddle's particles
+      EXPECT_NEAR(s.p[i], expected, 1e-9 * kRho0 * 9.81 * kDepth) << "wall particle at " << s.x[i] << ", " << s.z[i];
+      EXPECT_NEAR(s.rho[i], eos.density(s.p[i]), 1e-12 * kRho0);
+      EXPECT_NEAR(s.p_rho2[i], s.p[i] / (s.rho[i] * s.rho[i]), 1e-15);
+      checked += has_fluid;
+    }
+    EXPECT_GT(checked, a_x == 0.0 ? 50 : 20);  // the bed and the paddle, or the paddle alone
+  }
+}
+
+TEST(DummyWall, NoSlipVelocityMirrorsTheFluidsAndFreeSlipLeavesItAlone) {
+  const SphParams prm = params();
+  const QuadraticKernel kernel(prm.h);
+  const TaitEos eos(kRho0, prm.c0);
+  for (bool no_slip : {false, true}) {
+    const std::uint8_t type = no_slip ? type_of<Slip::kNo>() : type_of<Slip::kFree>();
+    Particles s = scene(type, 0.2, 3);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.kind[i] == 0) {
+        s.vx[i] = 0.4;
+        s.vz[i] = -0.1;
+      } else if (s.kind[i] == static_cast<std::uint8_t>(Kind::kPiston)) {
+        s.vx[i] = 0.25;  // the paddle's velocity
+      }
+    }
+    CellIndex cells;
+    cells.sort(s, grid());
+    update_pressure(s, eos);
+    for (std::size_t i = 0; i < s.size(); ++i) s.ux[i] = s.uz[i] = -7.0;  // marks what prepare leaves
+    if (no_slip) {
+      DummyNoSlipWall::from(prm).prepare(s, cells, kernel, eos, 0.0, type);
+    } else {
+      DummyFreeSlipWall::from(prm).prepare(s, cells, kernel, eos, 0.0, type);
+    }
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.kind[i] == 0) continue;
+      if (!no_slip) {
+        EXPECT_EQ(s.ux[i], -7.0);
+        continue;
+      }
+      if (s.p[i] == 0.0 && s.rho[i] == kRho0) continue;  // no fluid within 2h: ṽ = v_w
+      EXPECT_NEAR(s.ux[i], 2.0 * s.vx[i] - 0.4, 1e-14);
+      EXPECT_NEAR(s.uz[i], 2.0 * s.vz[i] + 0.1, 1e-14);
+    }
+  }
+}
+
+// The force pass with dummy walls against an O(N²) sum over every particle pair: continuity with the wall's
+// own velocity, the pressure term with the extrapolated P_w and ρ_w (computed here again from eq. 27), the
+// laminar viscosity between fluid particles and, no-slip, towards the wall's ṽ_w.
+template <Slip kSlip>
+void expect_forces_match_brute_force() {
+  const SphParams prm = params();
+  const QuadraticKernel kernel(prm.h);
+  const TaitEos eos(kRho0, prm.c0);
+  constexpr std::uint8_t type = type_of<kSlip>();
+  Particles s = scene(type, 0.3, 11);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] == static_cast<std::uint8_t>(Kind::kPiston)) s.vx[i] = 0.2;
+  }
+  const double a_x = 1.5;
+  CellIndex cells;
+  cells.sort(s, grid());
+  WcsphForces<QuadraticKernel, LaminarViscosity, false, false> forces(prm, LaminarViscosity::from(prm));
+  forces.piston_acceleration(a_x);
+  forces.evaluate(s, cells);
+
+  const std::size_t n = s.size();
+  const double four_h2 = 4 * prm.h * prm.h, eta2 = prm.eta2();
+  std::vector<double> p(n), rho(n), ux(n), uz(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    rho[i] = s.rho[i];
+    p[i] = s.kind[i] == 0 ? eos.pressure(rho[i]) : 0.0;
+  }
+  for (std::size_t w = 0; w < n; ++w) {  // eq. 27 and eq. 23
+    if (s.kind[w] == 0) continue;
+    double sw = 0, sp = 0, sx = 0, sz = 0, svx = 0, svz = 0;
+    for (std::size_t f = 0; f < n; ++f) {
+      const double dx = s.x[w] - s.x[f], dz = s.z[w] - s.z[f];
+      if (s.kind[f] != 0 || dx * dx + dz * dz >= four_h2) continue;
+      const double wk = kernel.w(std::hypot(dx, dz));
+      sw += wk;
+      sp += p[f] * wk;
+      sx += rho[f] * dx * wk;
+      sz += rho[f] * dz * wk;
+      svx += s.vx[f] * wk;
+      svz += s.vz[f] * wk;
+    }
+    const double acc = s.kind[w] == static_cast<std::uint8_t>(Kind::kPiston) ? a_x : 0.0;
+    p[w] = sw > 0 ? std::max(0.0, (sp + (0.0 - acc) * sx + kG * sz) / sw) : 0.0;  // no tension at the wall
+    rho[w] = eos.density(p[w]);
+    ux[w] = sw > 0 ? 2 * s.vx[w] - svx / sw : s.vx[w];
+    uz[w] = sw > 0 ? 2 * s.vz[w] - svz / sw : s.vz[w];
+  }
+  int walls_seen = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    if (s.kind[a] != 0) continue;
+    double ax = 0, az = kG, drho = 0, scale = 9.81, dscale = 0;
+    bool near_wall = false;
+    for (std::size_t b = 0; b < n; ++b) {
+      if (b == a) continue;
+      const double dx = s.x[a] - s.x[b], dz = s.z[a] - s.z[b], r2 = dx * dx + dz * dz;
+      if (r2 >= four_h2) continue;
+      const double f = kernel.f(std::sqrt(r2));
+      const bool wall = s.kind[b] != 0;
+      near_wall |= wall;
+      const double m = s.m[b];
+      const double dvx = s.vx[a] - s.vx[b], dvz = s.vz[a] - s.vz[b];
+      drho += m * f * (dvx * dx + dvz * dz);
+      dscale += std::abs(m * f * (dvx * dx + dvz * dz));
+      const double pr = p[a] / (rho[a] * rho[a]) + p[b] / (rho[b] * rho[b]);
+      ax -= m * pr * f * dx;
+      az -= m * pr * f * dz;
+      scale += std::abs(m * pr * f) * std::sqrt(r2);
+      const double lam = m * 4 * prm.nu0 * f * r2 / ((rho[a] + rho[b]) * (r2 + eta2));
+      if (!wall) {
+        ax += lam * dvx;
+        az += lam * dvz;
+      } else if (kSlip == Slip::kNo) {
+        ax += lam * (s.vx[a] - ux[b]);
+        az += lam * (s.vz[a] - uz[b]);
+      }
+      scale += std::abs(lam) * std::hypot(dvx, dvz);
+    }
+    walls_seen += near_wall;
+    EXPECT_NEAR(s.ax[a], ax, 1e-9 * scale) << "fluid particle " << s.id[a];
+    EXPECT_NEAR(s.az[a], az, 1e-9 * scale) << "fluid particle " << s.id[a];
+    EXPECT_NEAR(s.drho[a], drho, 1e-9 * dscale + 1e-12) << "fluid particle " << s.id[a];
+  }
+  EXPECT_GT(walls_seen, 30);
+}
+
+TEST(DummyWall, FreeSlipForcesMatchBruteForce) { expect_forces_match_brute_force<Slip::kFree>(); }
+TEST(DummyWall, NoSlipForcesMatchBruteForce) { expect_forces_match_brute_force<Slip::kNo>(); }
+
+TEST(DummyWall, AFluidParticleBehindTheWallLineIsFlaggedAsLeaked) {
+  const SphParams prm = params();
+  Particles s = scene(type_of<Slip::kFree>(), 0.0, 1);
+  const std::size_t k = s.push(Kind::kFluid, 0.05, -0.6 * kDx, kRho0 * kDx * kDx, kRho0);  // under the bed
+  const std::uint32_t id = s.id[k];
+  CellIndex cells;
+  cells.sort(s, grid());
+  WcsphForces<QuadraticKernel, LaminarViscosity, false, false> forces(prm, LaminarViscosity::from(prm));
+  const ForceResult r = forces.evaluate(s, cells);
+  ASSERT_GE(r.leaked, 0);
+  EXPECT_EQ(s.id[static_cast<std::size_t>(r.leaked)], id);
+}
+
+}  // namespace
+}  // namespace wavesph
