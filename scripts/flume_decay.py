@@ -56,7 +56,7 @@ def pairs_of(run, t0, t1):
     names, data = read_gauges(run)
     t = data[:, 0]
     sel = (t >= t0) & (t <= t1)
-    if t1 - t0 < 2 * w.T or sel.sum() < 10:
+    if t1 - t0 < 2 * w.T * (1 - 1e-6) or sel.sum() < 10:
         sys.exit(f"{run}: the window {t0:g}–{t1:g} s holds less than two periods ({w.T:g} s) of the gauges' series")
     amp = {n: harmonic(t[sel], data[sel, i], w.omega) for i, n in enumerate(names) if i > 0}
     rows = []

@@ -148,8 +148,11 @@ TEST(Flume, AbsorptionKeepsTheWaveInFrontOfTheWallSteady) {
   double mean = 0;
   for (double x : h) mean += x / h.size();
   for (double x : h) EXPECT_NEAR(x / mean, 1.0, 0.15);
-  // Without absorption the standing wave keeps growing, and it grows more than with absorption.
-  EXPECT_GT(off.late / off.early, on.late / on.early + 0.10);
+  // Without absorption the wave re-reflected by the paddle adds to the standing wave: over 10–14 s it stands
+  // higher than with absorption (measured: 1.24 and 1.26 times, by two builds whose arithmetic differs by
+  // rounding). How much each grows from 6–10 s to 10–14 s is not a stable measure: the same two builds give
+  // +7.4 % and +11.9 % with absorption, +26.5 % and +17.0 % without (notes/flume_decay.md §11).
+  EXPECT_GT(off.late / on.late, 1.10);
   // The paddle's mean position moves less than 10 % of the stroke.
   EXPECT_LT(std::abs(on.paddle_mean_late - on.paddle_mean_early), 0.10 * kWave.stroke);
   EXPECT_LT(std::abs(on.paddle_mean_late), 0.10 * kWave.stroke);
