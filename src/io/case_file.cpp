@@ -23,6 +23,12 @@ constexpr std::string_view kDiffusionForms[] = {"fourtakas", "antuono"};  // den
 constexpr std::string_view kShapeNames[] = {"rectangle", "polygon", "below_level"};
 constexpr std::string_view kDepthFactorNames[] = {"still_water", "pressure", "pressure_only", "none"};  // WallSpec::DepthFactor
 
+// The position of `value` (a name TomlSection::choice has accepted) in `names`.
+template <class Names>
+std::uint8_t index_in(const Names& names, std::string_view value) {
+  return static_cast<std::uint8_t>(std::find(std::begin(names), std::end(names), value) - std::begin(names));
+}
+
 void read_case_section(TomlSection sec, Case& c) {
   c.name = sec.text("name", std::filesystem::path(c.file).stem().string());
   sec.check(!c.name.empty() && c.name.find('/') == std::string::npos, "name",
@@ -128,18 +134,15 @@ void read_geometry(TomlSection sec, Case& c) {
     spec.name = w.text("name", fmt::format("wall{}", c.walls.size() + 1));
     spec.closed = w.flag("closed", false);
     const std::string type = w.choice("type", kWallTypeNames, kWallTypeNames[kRepulsiveWallType]);
-    spec.type = static_cast<std::uint8_t>(std::find(kWallTypeNames.begin(), kWallTypeNames.end(), type) -
-                                          kWallTypeNames.begin());
+    spec.type = index_in(kWallTypeNames, type);
     if (spec.type == kRepulsiveWallType) {
       if (w.has("layers")) {
         w.fail("layers", "applies to dummy-particle walls only (type = \"dummy_free_slip\" or \"dummy_no_slip\")");
       }
       w.upgrade_flag("depth_factor", "still_water", "none");  // a boolean in earlier versions (true: the default)
-      const std::string factor = w.choice("depth_factor", kDepthFactorNames, "still_water");
       // kDepthFactorNames lists the enum's values in its order.
-      spec.depth_factor = static_cast<WallSpec::DepthFactor>(std::find(std::begin(kDepthFactorNames),
-                                                                       std::end(kDepthFactorNames), factor) -
-                                                             std::begin(kDepthFactorNames));
+      spec.depth_factor = static_cast<WallSpec::DepthFactor>(
+          index_in(kDepthFactorNames, w.choice("depth_factor", kDepthFactorNames, "still_water")));
     } else {
       if (w.has("depth_factor")) {
         w.fail("depth_factor", fmt::format("applies to repulsive walls only, not to type '{}'", type));
@@ -219,9 +222,7 @@ void read_breakwater(TomlSection sec, Case& c) {
   b.caisson_width = sec.real("caisson_width", 0.30);
   sec.check(b.caisson_width >= 2.0 * c.sph.h, "caisson_width",
             fmt::format("must be ≥ 2h = {:.4g} m (the crest must hold off the water passing over it) [m]", 2.0 * c.sph.h));
-  const std::string wall_type = sec.choice("wall_type", kWallTypeNames, kWallTypeNames[kRepulsiveWallType]);
-  b.wall_type = static_cast<std::uint8_t>(std::find(kWallTypeNames.begin(), kWallTypeNames.end(), wall_type) -
-                                          kWallTypeNames.begin());
+  b.wall_type = index_in(kWallTypeNames, sec.choice("wall_type", kWallTypeNames, kWallTypeNames[kRepulsiveWallType]));
   constexpr std::string_view kBerms[] = {"mid_mound", "crest"};
   b.berm_at_mid_mound = sec.choice("equivalent_berm", kBerms, "mid_mound") == "mid_mound";
 

@@ -239,8 +239,8 @@ std::vector<Corner> wall_corners(const std::vector<WallSpec>& walls, std::size_t
 // normal and spacing, the mass ρ0 Δb dx, and (a paddle's) the x offset from the face. At a corner the layers
 // of the two segments leave a wedge behind it empty; there the corner gets the lattice r − i dx n₁ − j dx n₂
 // (i, j < layers, no deeper behind either segment than the rows) of the two segments' normals instead of its
-// own row's layers. Points within half a spacing
-// of a wall particle already placed are left out, the row's own included.
+// own row's layers. Points within half a spacing of a wall particle already placed are left out, the row's
+// own included.
 void add_dummy_layers(Particles& s, std::size_t first, const WallSpec& w, const std::vector<Corner>& corners,
                       int layers, double dx, double rho0, PlacedWallPoints& placed) {
   auto at_corner = [&](double x, double z) {
@@ -249,14 +249,12 @@ void add_dummy_layers(Particles& s, std::size_t first, const WallSpec& w, const 
     }
     return false;
   };
-  const std::size_t end = s.size();
-  Particles row;
-  for (std::size_t r = first; r < end; ++r) {
-    if (placed.near(s.x[r], s.z[r])) continue;
-    const std::size_t j = row.push(static_cast<Kind>(s.kind[r]), s.x[r], s.z[r], 0.0, rho0);
-    row.nx[j] = s.nx[r];
-    row.nz[j] = s.nz[r];
-    row.wall_db[j] = s.wall_db[r];
+  struct RowPoint {
+    double x, z, nx, nz, db;
+  };
+  std::vector<RowPoint> row;  // the row add_wall made, without the points another dummy wall holds
+  for (std::size_t r = first; r < s.size(); ++r) {
+    if (!placed.near(s.x[r], s.z[r])) row.push_back({s.x[r], s.z[r], s.nx[r], s.nz[r], s.wall_db[r]});
   }
   const Kind kind = static_cast<Kind>(s.kind[first]);
   const double db = s.wall_db[first];
@@ -270,23 +268,23 @@ void add_dummy_layers(Particles& s, std::size_t first, const WallSpec& w, const 
     s.wall_offset[j] = x - x_row;
     placed.add(x, z);
   };
-  for (std::size_t r = 0; r < row.size(); ++r) place(row.x[r], row.z[r], row.nx[r], row.nz[r], row.wall_db[r], row.x[r]);
+  for (const RowPoint& r : row) place(r.x, r.z, r.nx, r.nz, r.db, r.x);
   for (int k = 1; k < layers; ++k) {
-    for (std::size_t r = 0; r < row.size(); ++r) {
-      if (at_corner(row.x[r], row.z[r])) continue;
-      const double x = row.x[r] - k * dx * row.nx[r], z = row.z[r] - k * dx * row.nz[r];
-      if (!placed.near(x, z)) place(x, z, row.nx[r], row.nz[r], row.wall_db[r], row.x[r]);
+    for (const RowPoint& r : row) {
+      if (at_corner(r.x, r.z)) continue;
+      const double x = r.x - k * dx * r.nx, z = r.z - k * dx * r.nz;
+      if (!placed.near(x, z)) place(x, z, r.nx, r.nz, r.db, r.x);
     }
   }
+  // No deeper behind either segment than its rows reach (where the wall turns by less than 90°, the lattice
+  // of the two normals goes deeper than that).
+  const double deepest = (layers - 1 + 0.25) * dx;
   for (const Corner& c : corners) {
     // The corner's normal: the mean of the two segments' (as the row's particle there has it).
     const double mx = c.n1x + c.n2x, mz = c.n1z + c.n2z, ml = std::hypot(mx, mz);
     for (int i = 0; i < layers; ++i) {
       for (int j = i == 0 ? 1 : 0; j < layers; ++j) {
         const double ox = -dx * (i * c.n1x + j * c.n2x), oz = -dx * (i * c.n1z + j * c.n2z);
-        // No deeper behind either segment than its rows reach (where the wall turns by less than 90°, the
-        // lattice of the two normals goes deeper than that).
-        const double deepest = (layers - 1 + 0.25) * dx;
         if (-(ox * c.n1x + oz * c.n1z) > deepest || -(ox * c.n2x + oz * c.n2z) > deepest) continue;
         const double x = c.at[0] + ox, z = c.at[1] + oz;
         if (!placed.near(x, z)) place(x, z, mx / ml, mz / ml, db, c.at[0]);

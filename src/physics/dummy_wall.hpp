@@ -121,24 +121,19 @@ struct DummyWall {
     const std::uint32_t j = q.j;
     if (WallFrame::of(q, s).behind(2.0 * h)) sums.leak = true;
     if (q.r2 >= four_h2) return;
-    const double r = std::sqrt(q.r2);
-    const double f = kernel.f(r);  // ∇_a W_ab = f·r_ab
-    const double m_j = s.m[j], rho_j = s.rho[j];
-    const double dvx = a.vx - s.vx[j], dvz = a.vz - s.vz[j];
-    const double vdotr = dvx * q.dx + dvz * q.dz;
-    sums.drho += m_j * f * vdotr;
+    const FluidPair p = FluidPair::of(a, q, s, kernel, eta2);  // with the wall's own velocity and ρ_w
+    sums.drho += p.m_j * p.f * p.vdotr;
     const double coef = a.p_rho2 + s.p_rho2[j];
-    double fx = -m_j * coef * f * q.dx, fz = -m_j * coef * f * q.dz;
-    const double inv_rr = 1.0 / ((a.rho + rho_j) * (q.r2 + eta2));
+    double fx = -p.m_j * coef * p.f * q.dx, fz = -p.m_j * coef * p.f * q.dz;
     if constexpr (kSlip == Slip::kNo) {
-      const double lam = viscosity.coefficient(m_j, f, q.r2, inv_rr);
+      const double lam = viscosity.coefficient(p.m_j, p.f, q.r2, p.inv_rr);
       fx += lam * (a.vx - s.ux[j]);
       fz += lam * (a.vz - s.uz[j]);
     }
     sums.ax += fx;
     sums.az += fz;
     if (track_caisson && s.kind[j] == static_cast<std::uint8_t>(Kind::kCaisson)) sums.ax_caisson += fx;
-    sums.mu_max = std::max(sums.mu_max, std::abs(h * vdotr * (a.rho + rho_j) * inv_rr));
+    sums.mu_max = std::max(sums.mu_max, p.mu(h, a.rho));
   }
 };
 

@@ -39,6 +39,29 @@ struct FluidPair {
   double m_j;       // m_b [kg]
   double rho_j;     // ρ_b [kg/m³]
   double inv_rr;    // 1/((ρ_a + ρ_b)(|r_ab|² + η²)): the pair's one division [m³/kg/m²]
+
+  // The pair (a, q.j) set up from the store: b's velocity, mass and density as they are there (a dummy wall
+  // particle's are its own velocity and its extrapolated density). eta2 = η² [m²].
+  template <class Kernel>
+  static FluidPair of(const FluidSelf& a, const Pair& q, const Particles& s, const Kernel& kernel, double eta2) {
+    const std::uint32_t j = q.j;
+    FluidPair p;
+    p.j = j;
+    p.dx = q.dx;
+    p.dz = q.dz;
+    p.r2 = q.r2;
+    p.dvx = a.vx - s.vx[j];
+    p.dvz = a.vz - s.vz[j];
+    p.r = std::sqrt(q.r2);
+    p.f = kernel.f(p.r);  // ∇_a W_ab = f·r_ab
+    p.m_j = s.m[j];
+    p.rho_j = s.rho[j];
+    p.vdotr = p.dvx * q.dx + p.dvz * q.dz;
+    p.inv_rr = 1.0 / ((a.rho + p.rho_j) * (q.r2 + eta2));  // the pair's one division
+    return p;
+  }
+  // |μ_ab| = |h v_ab·r_ab/(|r_ab|² + η²)|, for the time step [m/s].
+  double mu(double h, double rho_a) const { return std::abs(h * vdotr * (rho_a + rho_j) * inv_rr); }
 };
 
 // Fluid particle a seen from wall particle j of a pair q (r_aj = q.dx, q.dz) in the wall's frame: the distance

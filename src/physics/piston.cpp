@@ -6,17 +6,28 @@ namespace wavesph {
 
 namespace {
 constexpr double kRampRate = 3.0;  // r(t) = tanh(3 t/t_r): 0.995 at t = t_r
+
+// r(t), r'(t) and r''(t) of the ramp r = tanh(3t/t_r) (r = 1 without a ramp).
+struct RampTerms {
+  double r = 1, dr = 0, ddr = 0;
+};
+RampTerms ramp_terms(double t, double t_r) {
+  RampTerms out;
+  if (t_r <= 0) return out;
+  const double th = std::tanh(kRampRate * t / t_r);
+  out.r = th;
+  out.dr = kRampRate / t_r * (1.0 - th * th);
+  out.ddr = -2.0 * kRampRate / t_r * th * out.dr;
+  return out;
 }
+}  // namespace
 
 Piston::Piston(const PistonParams& p) : p_(p) {
   half_stroke_ = 0.5 * p.wave.stroke;
   sqrt_g_over_d_ = std::sqrt(p.g / p.wave.depth);
 }
 
-double Piston::ramp(double t) const {
-  if (p_.ramp <= 0) return 1.0;
-  return std::tanh(kRampRate * t / p_.ramp);
-}
+double Piston::ramp(double t) const { return ramp_terms(t, p_.ramp).r; }
 
 double Piston::target_position(double t) const {
   return p_.x0 + half_stroke_ * std::sin(p_.wave.omega * t) * ramp(t);
@@ -24,26 +35,15 @@ double Piston::target_position(double t) const {
 
 double Piston::target_velocity(double t) const {
   const double w = p_.wave.omega;
-  double dr = 0;
-  if (p_.ramp > 0) {
-    const double th = std::tanh(kRampRate * t / p_.ramp);
-    dr = kRampRate / p_.ramp * (1.0 - th * th);
-  }
+  const double dr = ramp_terms(t, p_.ramp).dr;
   return half_stroke_ * (w * std::cos(w * t) * ramp(t) + std::sin(w * t) * dr);
 }
 
-double Piston::target_acceleration(double t) const {
+double Piston::acceleration(double t) const {
   const double w = p_.wave.omega;
-  double r = 1, dr = 0, ddr = 0;
-  if (p_.ramp > 0) {
-    const double a = kRampRate / p_.ramp;
-    const double th = std::tanh(a * t);
-    r = th;
-    dr = a * (1.0 - th * th);
-    ddr = -2.0 * a * th * dr;
-  }
+  const RampTerms r = ramp_terms(t, p_.ramp);
   const double s = std::sin(w * t), c = std::cos(w * t);
-  return half_stroke_ * (-w * w * s * r + 2.0 * w * c * dr + s * ddr);
+  return half_stroke_ * (-w * w * s * r.r + 2.0 * w * c * r.dr + s * r.ddr);
 }
 
 double Piston::target_eta(double t) const {
@@ -74,8 +74,6 @@ void Piston::begin_step(double t, double dt_last, double eta_measured) {
 double Piston::position(double t) const { return target_position(t) + st_.correction + (t - st_.t) * st_.u_c; }
 
 double Piston::velocity(double t) const { return target_velocity(t) + st_.u_c; }
-
-double Piston::acceleration(double t) const { return target_acceleration(t); }
 
 void Piston::end_step(double t_next) {
   st_.correction += (t_next - st_.t) * st_.u_c;

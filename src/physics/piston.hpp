@@ -79,7 +79,6 @@ class Piston {
   double ramp(double t) const;
   double target_position(double t) const;
   double target_velocity(double t) const;
-  double target_acceleration(double t) const;
   double target_eta(double t) const;  // at the gauge
 
   // Starts the step at t with η_SPH measured at gauge_x() (dt_last: the previous step's length, over which

@@ -64,9 +64,9 @@ class WcsphForces {
   // The wall types the scene has (a bit per index of Walls; wall_types_present): the others' set-up is
   // skipped. All by default.
   void wall_types(unsigned present) { wall_types_ = present; }
-  // The paddle's acceleration at the time of the next evaluation, for walls that extrapolate the pressure
-  // onto their particles [m/s²].
-  void piston_acceleration(double ax) const { piston_ax_ = ax; }
+  // The paddle's acceleration where its particles now stand (set with their position), for walls that
+  // extrapolate the pressure onto their particles [m/s²].
+  void piston_acceleration(double ax) { piston_ax_ = ax; }
 
   const Kernel& kernel() const { return kernel_; }
   const TaitEos& eos() const { return eos_; }
@@ -141,19 +141,7 @@ class WcsphForces {
   void add_fluid_pair(const FluidSelf& a, const Pair& q, const Particles& s, ViscositySums& v,
                       PairSums& sums) const {
     const std::uint32_t j = q.j;
-    FluidPair p;
-    p.j = j;
-    p.dx = q.dx;
-    p.dz = q.dz;
-    p.r2 = q.r2;
-    p.dvx = a.vx - s.vx[j];
-    p.dvz = a.vz - s.vz[j];
-    p.r = std::sqrt(q.r2);
-    p.f = kernel_.f(p.r);  // ∇_a W_ab = f·r_ab
-    p.m_j = s.m[j];
-    p.rho_j = s.rho[j];
-    p.vdotr = p.dvx * q.dx + p.dvz * q.dz;
-    p.inv_rr = 1.0 / ((a.rho + p.rho_j) * (q.r2 + prm_.eta2()));  // the pair's one division
+    const FluidPair p = FluidPair::of(a, q, s, kernel_, prm_.eta2());
     double coef = a.p_rho2 + s.p_rho2[j];
     if constexpr (kKgc) {
       // Continuity and the pressure term with the corrected gradient ∇̃_a W_ab = f_c·r_ab, the viscous
@@ -176,8 +164,7 @@ class WcsphForces {
       sums.uxs -= w * p.dvx;
       sums.uzs -= w * p.dvz;
     }
-    // h v·r/(r² + η²)
-    sums.mu_max = std::max(sums.mu_max, std::abs(prm_.h * p.vdotr * (a.rho + p.rho_j) * p.inv_rr));
+    sums.mu_max = std::max(sums.mu_max, p.mu(prm_.h, a.rho));
   }
 
   Kernel kernel_;
@@ -187,7 +174,7 @@ class WcsphForces {
   SphParams prm_;
   bool track_caisson_ = false;
   unsigned wall_types_ = ~0u;
-  mutable double piston_ax_ = 0;
+  double piston_ax_ = 0;
   // c_a of the current evaluation, filled at its start (scratch: it holds no state).
   struct NoCorrection {};
   [[no_unique_address]] mutable std::conditional_t<kKgc, KernelCorrection, NoCorrection> correction_;

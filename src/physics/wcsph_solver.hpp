@@ -84,7 +84,6 @@ class WcsphSolver final : public Stepper {
       shepard_filter(s_, cells_, forces_.kernel(), prm_.shepard, rho_buf_);
     }
     if (piston_) start_piston(clock);
-    if (piston_) forces_.piston_acceleration(piston_->acceleration(clock.t));
     const ForceResult first = evaluate(clock);
     double dt = clock.dt_next > 0 ? clock.dt_next : first.dt;
     dt = std::min(dt, dt_max);
@@ -96,7 +95,6 @@ class WcsphSolver final : public Stepper {
       double disp = pc_predict(s_, dt, advection());
       if (piston_) disp = std::max(disp, move_piston(clock.t + 0.5 * dt));
       if (2.0 * disp > kCellSkin * prm_.h) sort(clock);
-      if (piston_) forces_.piston_acceleration(piston_->acceleration(clock.t + 0.5 * dt));
       const ForceResult second = evaluate(clock);
       dt_next = std::min(dt_next, second.dt);
       pc_correct(s_, dt, advection());
@@ -125,10 +123,11 @@ class WcsphSolver final : public Stepper {
     move_piston(clock.t);
   }
 
-  // Puts the paddle's particles at X(t) (plus their layer's offset) with velocity U(t); returns how far they
-  // moved [m].
+  // Puts the paddle's particles at X(t) (plus their layer's offset) with velocity U(t), and gives the force
+  // evaluation the paddle's acceleration there; returns how far they moved [m].
   double move_piston(double t) {
     const double x = piston_->position(t), u = piston_->velocity(t);
+    forces_.piston_acceleration(piston_->acceleration(t));
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s_.size());
     double moved = 0;
 #pragma omp parallel for schedule(static) reduction(max : moved)

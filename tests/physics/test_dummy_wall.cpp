@@ -66,6 +66,14 @@ Particles scene(std::uint8_t type, double jitter, unsigned seed) {
 
 CellGrid grid() { return wcsph_grid(-0.05, -0.05, 0.25, 0.2, params().h); }
 
+// Whether particle i has a fluid particle within 2h (a dummy wall particle without one keeps P = 0, ṽ = v).
+bool has_fluid_within_2h(const Particles& s, std::size_t i, double h) {
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    if (s.kind[j] == 0 && std::hypot(s.x[i] - s.x[j], s.z[i] - s.z[j]) < 2 * h) return true;
+  }
+  return false;
+}
+
 template <Slip kSlip>
 constexpr std::uint8_t type_of() {
   return kSlip == Slip::kNo ? 2 : 1;
@@ -100,10 +108,7 @@ TEST(DummyWall, PressureOfABalancedLinearFieldIsExtrapolatedExactly) {
     int checked = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
       if (s.kind[i] == 0) continue;
-      bool has_fluid = false;
-      for (std::size_t j = 0; j < s.size(); ++j) {
-        has_fluid |= s.kind[j] == 0 && std::hypot(s.x[i] - s.x[j], s.z[i] - s.z[j]) < 2 * prm.h;
-      }
+      const bool has_fluid = has_fluid_within_2h(s, i, prm.h);
       const bool moves = s.kind[i] == static_cast<std::uint8_t>(Kind::kPiston);
       const double expected = !has_fluid ? 0.0 : a0 + kRho0 * (kG * s.z[i] - (moves ? a_x : 0.0) * s.x[i]);
       if (a_x != 0.0 && !moves) continue;  // the bed does not move: the field balances only the paddle's particles
@@ -146,7 +151,11 @@ TEST(DummyWall, NoSlipVelocityMirrorsTheFluidsAndFreeSlipLeavesItAlone) {
         EXPECT_EQ(s.ux[i], -7.0);
         continue;
       }
-      if (s.p[i] == 0.0 && s.rho[i] == kRho0) continue;  // no fluid within 2h: ṽ = v_w
+      if (!has_fluid_within_2h(s, i, prm.h)) {
+        EXPECT_EQ(s.ux[i], s.vx[i]);
+        EXPECT_EQ(s.uz[i], s.vz[i]);
+        continue;
+      }
       EXPECT_NEAR(s.ux[i], 2.0 * s.vx[i] - 0.4, 1e-14);
       EXPECT_NEAR(s.uz[i], 2.0 * s.vz[i] + 0.1, 1e-14);
     }

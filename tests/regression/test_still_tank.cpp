@@ -133,7 +133,7 @@ TEST(StillTank, HydrostaticNoParticleThroughAWallKineticEnergyDecays) {
 
 // The tank with dummy-particle walls (physics/dummy_wall.hpp), free-slip and no-slip, at dx = 0.02 m (20
 // particles deep): 4 s, well past the start-up transient, with the checks and the tolerance of the
-// repulsive tank above. (Measured: the largest layer error is 0.8–1.0 % at 2–4 s for both slips; it grows to
+// repulsive tank above. (Measured: the largest layer error is 0.9–1.1 % at 2–4 s for both slips; it grows to
 // 2.4 % by 10 s, notes/flume_decay.md §11.)
 void check_dummy_tank(const char* type) {
   const std::string name = std::string("still_tank_") + type;
