@@ -51,6 +51,9 @@ struct Particles {
   // cells, the others within one cell side like the fluid).
   std::vector<std::uint8_t> wall_type;
   std::vector<double> wall_offset;  // x offset of a paddle particle from the paddle's face (its inner layers) [m]
+  // How far behind a dummy wall particle (along its normal) a fluid particle has gone through the wall: half
+  // a spacing beyond the wall's last row [m] (dummy walls only; physics/dummy_wall.hpp).
+  std::vector<double> wall_leak_depth;
   // Derived quantities and rates, recomputed in every force evaluation.
   std::vector<double> p;           // pressure [Pa]
   std::vector<double> c;           // sound speed [m/s]
@@ -110,6 +113,7 @@ struct Particles {
     v("wall_eps_p", s.wall_eps_p, kState);
     v("wall_type", s.wall_type, kState | kOutput);
     v("wall_offset", s.wall_offset, kState);
+    v("wall_leak_depth", s.wall_leak_depth, kState);
     v("p", s.p, kScratch | kOutput);
     v("c", s.c, kScratch);
     v("p_rho2", s.p_rho2, kScratch);

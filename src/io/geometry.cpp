@@ -259,8 +259,10 @@ void add_dummy_layers(Particles& s, std::size_t first, const WallSpec& w, const 
   const Kind kind = static_cast<Kind>(s.kind[first]);
   const double db = s.wall_db[first];
   s.resize(first);
-  auto place = [&](double x, double z, double nx, double nz, double db_row, double x_row) {
+  // depth: the particle's rows behind the first (0 … layers − 1).
+  auto place = [&](double x, double z, double nx, double nz, double db_row, double x_row, int depth) {
     const std::size_t j = s.push(kind, x, z, rho0 * db_row * dx, rho0);
+    s.wall_leak_depth[j] = (layers - 1 - depth) * dx + 0.5 * db_row;
     s.nx[j] = nx;
     s.nz[j] = nz;
     s.wall_db[j] = db_row;
@@ -268,12 +270,12 @@ void add_dummy_layers(Particles& s, std::size_t first, const WallSpec& w, const 
     s.wall_offset[j] = x - x_row;
     placed.add(x, z);
   };
-  for (const RowPoint& r : row) place(r.x, r.z, r.nx, r.nz, r.db, r.x);
+  for (const RowPoint& r : row) place(r.x, r.z, r.nx, r.nz, r.db, r.x, 0);
   for (int k = 1; k < layers; ++k) {
     for (const RowPoint& r : row) {
       if (at_corner(r.x, r.z)) continue;
       const double x = r.x - k * dx * r.nx, z = r.z - k * dx * r.nz;
-      if (!placed.near(x, z)) place(x, z, r.nx, r.nz, r.db, r.x);
+      if (!placed.near(x, z)) place(x, z, r.nx, r.nz, r.db, r.x, k);
     }
   }
   // No deeper behind either segment than its rows reach (where the wall turns by less than 90°, the lattice
@@ -287,7 +289,7 @@ void add_dummy_layers(Particles& s, std::size_t first, const WallSpec& w, const 
         const double ox = -dx * (i * c.n1x + j * c.n2x), oz = -dx * (i * c.n1z + j * c.n2z);
         if (-(ox * c.n1x + oz * c.n1z) > deepest || -(ox * c.n2x + oz * c.n2z) > deepest) continue;
         const double x = c.at[0] + ox, z = c.at[1] + oz;
-        if (!placed.near(x, z)) place(x, z, mx / ml, mz / ml, db, c.at[0]);
+        if (!placed.near(x, z)) place(x, z, mx / ml, mz / ml, db, c.at[0], std::max(i, j));
       }
     }
   }

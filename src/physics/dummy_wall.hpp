@@ -15,8 +15,9 @@
 //   no-slip     dv_a/dt += m_b 4ν0 (r_ab·∇_a W_ab)/((ρ_a + ρ_w)(|r_ab|² + η²)) (v_a − ṽ_w)   (laminar form)
 //   free-slip   no viscous term.
 // The time step's μ_ab counts these pairs too. The kernel correction and the density diffusion act between
-// fluid particles only; XSPH does not see the walls. A fluid particle behind the wall line (WallFrame::behind;
-// every layer carries its row's normal) is flagged as leaked, as for the repulsive wall.
+// fluid particles only; XSPH does not see the walls. A fluid particle half a spacing beyond the last row
+// (WallFrame::behind_by with the particle's wall_leak_depth; every layer carries its row's normal) is flagged
+// as leaked: between the rows it is still pushed back by the wall's pressure.
 #pragma once
 
 #include <algorithm>
@@ -119,7 +120,7 @@ struct DummyWall {
   void add_pair(const FluidSelf& a, const Pair& q, const Particles& s, const Kernel& kernel, bool track_caisson,
                 PairSums& sums) const {
     const std::uint32_t j = q.j;
-    if (WallFrame::of(q, s).behind(2.0 * h)) sums.leak = true;
+    if (WallFrame::of(q, s).behind_by(s.wall_leak_depth[j])) sums.leak = true;
     if (q.r2 >= four_h2) return;
     const FluidPair p = FluidPair::of(a, q, s, kernel, eta2);  // with the wall's own velocity and ρ_w
     sums.drho += p.m_j * p.f * p.vdotr;

@@ -79,6 +79,9 @@ struct WallFrame {
   // a is behind the wall, inside the footprint of the wall particle (more than half a spacing behind it,
   // less than two_h, within half a spacing along it): it has leaked through.
   bool behind(double two_h) const { return psi < -0.5 * db && psi > -two_h && std::abs(xi) < 0.5 * db; }
+  // a is more than `depth` behind the wall particle, by less than a spacing more, within half a spacing along
+  // it (the layers of a dummy wall: depth reaches half a spacing beyond the last row).
+  bool behind_by(double depth) const { return psi < -depth && psi > -depth - db && std::abs(xi) < 0.5 * db; }
 };
 
 // Particle a's sums over its pairs.

@@ -54,7 +54,8 @@ TEST(Geometry, DummyWallHasItsRowsAndFilledCornersWithoutDuplicates) {
   EXPECT_EQ(behind_corner, 4);  // (−dx, −dx), (−2dx, −dx), (−dx, −2dx), (−2dx, −2dx)
 }
 
-// The paddle's rows move with it: their offsets from the face are those of the rows, 0, −dx, −2dx.
+// The paddle's rows move with it: their offsets from the face are those of the rows, 0, −dx, −2dx; each
+// row's leak depth reaches half a spacing beyond the last.
 TEST(Geometry, DummyPaddleRowsCarryTheirOffsetFromTheFace) {
   const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/flume_empty.toml",
                            {"geometry.wall[1].type=\"dummy_free_slip\"", "resolution.dx=0.05"});
@@ -70,6 +71,8 @@ TEST(Geometry, DummyPaddleRowsCarryTheirOffsetFromTheFace) {
     EXPECT_NEAR(s.x[i], s.wall_offset[i], 1e-12);  // the face at x = 0
     const long k = std::lround(-s.wall_offset[i] / 0.05);
     ASSERT_TRUE(k >= 0 && k < 3) << s.wall_offset[i];
+    // A fluid particle has leaked through once it is half a spacing beyond the last row.
+    EXPECT_NEAR(s.wall_leak_depth[i], (2 - k) * 0.05 + 0.5 * s.wall_db[i], 1e-12);
     ++rows[k];
   }
   // The paddle from z = 0.8 down to 0 at dx = 0.05: 17 points in each row (a repulsive wall's particles

@@ -50,16 +50,17 @@ Particles scene(std::uint8_t type, double jitter, unsigned seed) {
       s.vz[k] = 0.3 * jitter * u(rng);
     }
   }
-  auto wall = [&](Kind kind, double x, double z, double nx, double nz) {
+  auto wall = [&](Kind kind, double x, double z, double nx, double nz, int row) {
     const std::size_t k = s.push(kind, x, z, kRho0 * kDx * kDx, kRho0);
     s.nx[k] = nx;
     s.nz[k] = nz;
     s.wall_db[k] = kDx;
     s.wall_type[k] = type;
+    s.wall_leak_depth[k] = (2 - row) * kDx + 0.5 * kDx;  // half a spacing beyond the third row
   };
   for (int l = 0; l < 3; ++l) {
-    for (int i = -2; i <= 18; ++i) wall(Kind::kWall, i * kDx, -l * kDx, 0, 1);
-    for (int j = 1; j <= 12; ++j) wall(Kind::kPiston, -l * kDx, j * kDx, 1, 0);
+    for (int i = -2; i <= 18; ++i) wall(Kind::kWall, i * kDx, -l * kDx, 0, 1, l);
+    for (int j = 1; j <= 12; ++j) wall(Kind::kPiston, -l * kDx, j * kDx, 1, 0, l);
   }
   return s;
 }
@@ -250,17 +251,28 @@ void expect_forces_match_brute_force() {
 TEST(DummyWall, FreeSlipForcesMatchBruteForce) { expect_forces_match_brute_force<Slip::kFree>(); }
 TEST(DummyWall, NoSlipForcesMatchBruteForce) { expect_forces_match_brute_force<Slip::kNo>(); }
 
-TEST(DummyWall, AFluidParticleBehindTheWallLineIsFlaggedAsLeaked) {
-  const SphParams prm = params();
+// Whether the one fluid particle added at (x, z), under the bed, is the one flagged as leaked (and not
+// another, nor none).
+::testing::AssertionResult flagged_as_leaked(double x, double z) {
   Particles s = scene(type_of<Slip::kFree>(), 0.0, 1);
-  const std::size_t k = s.push(Kind::kFluid, 0.05, -0.6 * kDx, kRho0 * kDx * kDx, kRho0);  // under the bed
-  const std::uint32_t id = s.id[k];
+  const std::uint32_t id = s.id[s.push(Kind::kFluid, x, z, kRho0 * kDx * kDx, kRho0)];
   CellIndex cells;
   cells.sort(s, grid());
+  const SphParams prm = params();
   WcsphForces<QuadraticKernel, LaminarViscosity, false, false> forces(prm, LaminarViscosity::from(prm));
-  const ForceResult r = forces.evaluate(s, cells);
-  ASSERT_GE(r.leaked, 0);
-  EXPECT_EQ(s.id[static_cast<std::size_t>(r.leaked)], id);
+  const std::int64_t leaked = forces.evaluate(s, cells).leaked;
+  if (leaked < 0) return ::testing::AssertionFailure() << "no particle flagged";
+  if (s.id[static_cast<std::size_t>(leaked)] != id) return ::testing::AssertionFailure() << "another particle flagged";
+  return ::testing::AssertionSuccess();
+}
+
+TEST(DummyWall, AFluidParticleBeyondTheLastRowIsFlaggedAsLeaked) {
+  // Between the first and the second row (0.6 spacings under the wall line), and between the second and the
+  // third: still inside the wall's rows, which push it back, so not leaked.
+  EXPECT_FALSE(flagged_as_leaked(0.05, -0.6 * kDx));
+  EXPECT_FALSE(flagged_as_leaked(0.05, -1.6 * kDx));
+  // 0.6 spacings beyond the third (last) row: through the wall.
+  EXPECT_TRUE(flagged_as_leaked(0.05, -2.6 * kDx));
 }
 
 }  // namespace
