@@ -23,6 +23,26 @@ constexpr std::string_view kDiffusionForms[] = {"fourtakas", "antuono"};  // den
 constexpr std::string_view kShapeNames[] = {"rectangle", "polygon", "below_level"};
 constexpr std::string_view kDepthFactorNames[] = {"still_water", "pressure", "pressure_only", "none"};  // WallSpec::DepthFactor
 
+// The numerics presets (numerics.preset, cases/README.md): the defaults they give the keys they name; a key
+// the case sets itself wins. "reference" is the reference scheme (shared/DESIGN.md §2). "waves" is the
+// scheme that keeps a regular wave's height along the empty flume (notes/flume_decay.md §12): dummy-particle
+// walls (Adami, Hu & Adams 2012) instead of the repulsive ones, which damp the particles next to the bed;
+// the Wendland C2 kernel at h/dx = 1.7, the more neighbours that DualSPHysics's wave tanks use too; density
+// diffusion (δ = 0.1), without which the dummy walls' pressure noise grows; no Shepard filter.
+struct NumericsPreset {
+  std::string_view name;
+  std::string_view kernel;
+  double h_coefficient;       // resolution.h_coefficient
+  double density_diffusion;   // δ
+  std::string_view filter;    // numerics.filter.type
+  std::string_view wall_type; // of every wall (geometry.wall[*].type, breakwater.wall_type)
+};
+constexpr NumericsPreset kPresets[] = {
+    {"reference", "quadratic", 0.92, 0.0, "shepard", "repulsive"},
+    {"waves", "wendland_c2", 1.2, 0.1, "none", "dummy_free_slip"},
+};
+constexpr std::string_view kPresetNames[] = {kPresets[0].name, kPresets[1].name};
+
 // The position of `value` (a name TomlSection::choice has accepted) in `names`.
 template <class Names>
 std::uint8_t index_in(const Names& names, std::string_view value) {
@@ -51,11 +71,18 @@ void read_fluid(TomlSection sec, Case& c) {
   sec.finish();
 }
 
+const NumericsPreset& preset_of(const Case& c) {
+  for (const NumericsPreset& p : kPresets) {
+    if (p.name == c.preset) return p;
+  }
+  return kPresets[0];
+}
+
 void read_resolution(TomlSection sec, Case& c) {
   c.sph.dx = sec.real("dx");
   sec.check(c.sph.dx > 0, "dx", "must be > 0 [m]");
   c.dx_where = sec.where("dx");
-  c.h_coefficient = sec.real("h_coefficient", 0.92);
+  c.h_coefficient = sec.real("h_coefficient", preset_of(c).h_coefficient);
   sec.check(c.h_coefficient >= 0.5 && c.h_coefficient <= 2.0, "h_coefficient",
             "must be in [0.5, 2] (h = c_h·√(dx² + dz²))");
   c.sph.h = c.h_coefficient * std::sqrt(2.0) * c.sph.dx;
@@ -67,7 +94,9 @@ void read_resolution(TomlSection sec, Case& c) {
 
 void read_numerics(TomlSection sec, Case& c) {
   SphParams& p = c.sph;
-  p.kernel = sec.choice("kernel", kKernelNames, "quadratic");
+  c.preset = sec.choice("preset", kPresetNames, kPresets[0].name);
+  const NumericsPreset& preset = preset_of(c);
+  p.kernel = sec.choice("kernel", kKernelNames, preset.kernel);
   p.viscosity = sec.choice("viscosity", kViscosityNames, "laminar_sps");
   p.alpha = sec.real("artificial_alpha", 0.01);
   sec.check(p.alpha >= 0 && p.alpha <= 1, "artificial_alpha", "must be in [0, 1]");
@@ -90,14 +119,14 @@ void read_numerics(TomlSection sec, Case& c) {
     sec.check(p.kernel_correction, "kernel_gradient_correction_x_min", "needs kernel_gradient_correction = true");
     p.kernel_correction_x_min = *v;
   }
-  p.density_diffusion = sec.real("density_diffusion", 0.0);
+  p.density_diffusion = sec.real("density_diffusion", preset.density_diffusion);
   sec.check(p.density_diffusion >= 0 && p.density_diffusion <= 1, "density_diffusion",
             "must be in [0, 1] (δ of the density diffusion term; 0 = off, 0.1 is usual)");
   p.density_diffusion_renormalised =
       sec.choice("density_diffusion_form", kDiffusionForms, "fourtakas") == "antuono";
 
   TomlSection f = sec.table("filter");
-  const std::string type = f.choice("type", kFilterNames, "shepard");
+  const std::string type = f.choice("type", kFilterNames, preset.filter);
   const std::int64_t period = f.integer("period", 30);
   f.check(period >= 1, "period", "must be ≥ 1 [steps]");
   p.shepard.period = type == "none" ? 0 : static_cast<int>(period);
@@ -133,7 +162,7 @@ void read_geometry(TomlSection sec, Case& c) {
     WallSpec spec;
     spec.name = w.text("name", fmt::format("wall{}", c.walls.size() + 1));
     spec.closed = w.flag("closed", false);
-    const std::string type = w.choice("type", kWallTypeNames, kWallTypeNames[kRepulsiveWallType]);
+    const std::string type = w.choice("type", kWallTypeNames, preset_of(c).wall_type);
     spec.type = index_in(kWallTypeNames, type);
     if (spec.type == kRepulsiveWallType) {
       if (w.has("layers")) {
@@ -222,7 +251,7 @@ void read_breakwater(TomlSection sec, Case& c) {
   b.caisson_width = sec.real("caisson_width", 0.30);
   sec.check(b.caisson_width >= 2.0 * c.sph.h, "caisson_width",
             fmt::format("must be ≥ 2h = {:.4g} m (the crest must hold off the water passing over it) [m]", 2.0 * c.sph.h));
-  b.wall_type = index_in(kWallTypeNames, sec.choice("wall_type", kWallTypeNames, kWallTypeNames[kRepulsiveWallType]));
+  b.wall_type = index_in(kWallTypeNames, sec.choice("wall_type", kWallTypeNames, preset_of(c).wall_type));
   constexpr std::string_view kBerms[] = {"mid_mound", "crest"};
   b.berm_at_mid_mound = sec.choice("equivalent_berm", kBerms, "mid_mound") == "mid_mound";
 
@@ -423,8 +452,8 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   TomlSection root(c.resolved, "", file);
   read_case_section(root.table("case"), c);
   read_fluid(root.table("fluid"), c);
+  read_numerics(root.table("numerics"), c);  // first: its preset gives resolution's and the walls' defaults
   read_resolution(root.table("resolution", true), c);
-  read_numerics(root.table("numerics"), c);
   read_geometry(root.table("geometry", true), c);
   if (root.has("breakwater")) read_breakwater(root.table("breakwater"), c);
   read_output(root.table("output"), c);

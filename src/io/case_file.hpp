@@ -101,6 +101,7 @@ struct Case {
   std::string name;
   std::string description;
   SphParams sph;            // c0, depth and z_swl are filled in by the geometry builder
+  std::string preset = "reference";  // numerics.preset: the defaults of the numerics, h/dx and the wall types
   double h_coefficient = 0.92;  // c_h [-]
   double wall_spacing = 0;  // Δb [m]
   std::string dx_where;     // "FILE:LINE:COL" of resolution.dx, for the errors it causes

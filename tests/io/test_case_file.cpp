@@ -425,8 +425,49 @@ TEST(CaseFile, BaseFileIsMergedUnderTheCase) {
   expect_refused(error_of("base = \"nowhere.toml\"\n"), "base", "does not exist");
 }
 
+// numerics.preset gives the defaults of the keys it names; a key the case sets wins; "reference" is the
+// reference scheme, the same resolved case as no preset.
+TEST(CaseFile, NumericsPresetGivesDefaultsThatTheCaseOverrides) {
+  const std::string dir = std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/";
+  const Case ref = load_case(dir + "case08.toml");
+  EXPECT_EQ(ref.preset, "reference");
+  EXPECT_EQ(ref.sph.kernel, "quadratic");
+  EXPECT_DOUBLE_EQ(ref.h_coefficient, 0.92);
+  EXPECT_EQ(ref.sph.density_diffusion, 0.0);
+  EXPECT_EQ(ref.sph.shepard.period, 30);
+  for (const WallSpec& w : ref.walls) EXPECT_EQ(w.type, 0) << w.name;  // repulsive
+  const Case named = load_case(dir + "case08.toml", {"numerics.preset=\"reference\""});
+  EXPECT_EQ(resolved_toml(named).substr(resolved_toml(named).find('\n')),
+            resolved_toml(ref).substr(resolved_toml(ref).find('\n')));
+
+  const Case waves = load_case(dir + "case08_waves.toml");
+  EXPECT_EQ(waves.preset, "waves");
+  EXPECT_EQ(waves.sph.kernel, "wendland_c2");
+  EXPECT_DOUBLE_EQ(waves.h_coefficient, 1.2);
+  EXPECT_DOUBLE_EQ(waves.sph.h, 1.2 * std::sqrt(2.0) * waves.sph.dx);
+  EXPECT_DOUBLE_EQ(waves.sph.density_diffusion, 0.1);
+  EXPECT_EQ(waves.sph.shepard.period, 0);  // no Shepard filter
+  ASSERT_EQ(waves.walls.size(), 4u);       // flume, paddle, mound, caisson
+  for (const WallSpec& w : waves.walls) EXPECT_EQ(w.type, 1) << w.name;  // dummy_free_slip
+  // Everything else is case 8's.
+  EXPECT_DOUBLE_EQ(waves.wavemaker->height, ref.wavemaker->height);
+  EXPECT_EQ(waves.sph.kernel_correction, ref.sph.kernel_correction);
+
+  // The case's own keys win over the preset's.
+  const Case mixed = load_case(dir + "case08_waves.toml", {"numerics.kernel=\"quadratic\"", "geometry.wall[1].type=\"repulsive\"",
+                                                           "breakwater.wall_type=\"dummy_no_slip\"", "resolution.h_coefficient=1.0"});
+  EXPECT_EQ(mixed.sph.kernel, "quadratic");
+  EXPECT_DOUBLE_EQ(mixed.h_coefficient, 1.0);
+  EXPECT_EQ(mixed.walls[0].type, 1);
+  EXPECT_EQ(mixed.walls[1].type, 0);
+  EXPECT_EQ(mixed.walls[2].type, 2);
+  EXPECT_DOUBLE_EQ(mixed.sph.density_diffusion, 0.1);
+  expect_refused(error_of(kGood, {"numerics.preset=\"fast\""}), "numerics.preset", "expected one of");
+}
+
 TEST(CaseFile, ShippedCasesAreValid) {
-  for (const char* name : {"still_tank", "dam_break", "flume", "breakwater/still_water", "breakwater/case08"}) {
+  for (const char* name : {"still_tank", "dam_break", "flume", "flume_empty", "breakwater/still_water", "breakwater/case08",
+                           "breakwater/case08_waves"}) {
     const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/" + name + ".toml");
     const Scene s = build_scene(c);
     EXPECT_GT(s.n_fluid, 1000u) << name;
