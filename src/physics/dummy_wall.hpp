@@ -11,7 +11,7 @@
 // In the pair loop, wall particle b on fluid particle a within 2h, in the form of the fluid pairs
 // (wcsph_forces.hpp), with the wall particle's constant mass m_b = ρ0 Δb dx:
 //   continuity  dρ_a/dt += m_b (v_a − v_b)·∇_a W_ab            (the wall's own velocity, Adami §2.3)
-//   momentum    dv_a/dt −= m_b (P_a/ρ_a² + P_w/ρ_w²) ∇_a W_ab
+//   momentum    dv_a/dt −= m_b (max(P_a, 0)/ρ_a² + P_w/ρ_w²) ∇_a W_ab
 //   no-slip     dv_a/dt += m_b 4ν0 (r_ab·∇_a W_ab)/((ρ_a + ρ_w)(|r_ab|² + η²)) (v_a − ṽ_w)   (laminar form)
 //   free-slip   no viscous term.
 // The time step's μ_ab counts these pairs too. The kernel correction and the density diffusion act between
@@ -124,7 +124,11 @@ struct DummyWall {
     if (q.r2 >= four_h2) return;
     const FluidPair p = FluidPair::of(a, q, s, kernel, eta2);  // with the wall's own velocity and ρ_w
     sums.drho += p.m_j * p.f * p.vdotr;
-    const double coef = a.p_rho2 + s.p_rho2[j];
+    // The wall never pulls: a fluid particle in tension (P_a < 0, a lone particle that has left the bulk,
+    // or the free surface under a trough) would be drawn into the wall's rows by its own P_a, since P_w
+    // is never negative; on the caisson's crest such a particle sank through the rows
+    // (notes/flume_decay.md §12). Its P_a counts as 0 in the wall pair.
+    const double coef = std::max(a.p_rho2, 0.0) + s.p_rho2[j];
     double fx = -p.m_j * coef * p.f * q.dx, fz = -p.m_j * coef * p.f * q.dz;
     if constexpr (kSlip == Slip::kNo) {
       const double lam = viscosity.coefficient(p.m_j, p.f, q.r2, p.inv_rr);

@@ -226,7 +226,8 @@ void expect_forces_match_brute_force() {
       const double dvx = s.vx[a] - s.vx[b], dvz = s.vz[a] - s.vz[b];
       drho += m * f * (dvx * dx + dvz * dz);
       dscale += std::abs(m * f * (dvx * dx + dvz * dz));
-      const double pr = p[a] / (rho[a] * rho[a]) + p[b] / (rho[b] * rho[b]);
+      // A wall pair counts the fluid particle's pressure only where it pushes (P_a ≥ 0).
+      const double pr = (wall ? std::max(p[a], 0.0) : p[a]) / (rho[a] * rho[a]) + p[b] / (rho[b] * rho[b]);
       ax -= m * pr * f * dx;
       az -= m * pr * f * dz;
       scale += std::abs(m * pr * f) * std::sqrt(r2);
@@ -250,6 +251,35 @@ void expect_forces_match_brute_force() {
 
 TEST(DummyWall, FreeSlipForcesMatchBruteForce) { expect_forces_match_brute_force<Slip::kFree>(); }
 TEST(DummyWall, NoSlipForcesMatchBruteForce) { expect_forces_match_brute_force<Slip::kNo>(); }
+
+// A lone fluid particle in tension (ρ < ρ0, P < 0) just above the bed is not drawn into it: with P_w = 0
+// the wall pair would otherwise pull it down with its own −P_a/ρ_a².
+TEST(DummyWall, AParticleInTensionIsNotPulledIntoTheWall) {
+  const SphParams prm = params();
+  Particles s;
+  auto wall = [&](double x, double z, int row) {
+    const std::size_t k = s.push(Kind::kWall, x, z, kRho0 * kDx * kDx, kRho0);
+    s.nz[k] = 1;
+    s.wall_db[k] = kDx;
+    s.wall_type[k] = type_of<Slip::kFree>();
+    s.wall_leak_depth[k] = (2 - row) * kDx + 0.5 * kDx;
+  };
+  for (int l = 0; l < 3; ++l) {
+    for (int i = -5; i <= 5; ++i) wall(0.05 + i * kDx, -l * kDx, l);
+  }
+  const std::size_t k = s.push(Kind::kFluid, 0.05, 0.8 * kDx, kRho0 * kDx * kDx, 0.995 * kRho0);  // P < 0
+  const std::uint32_t id = s.id[k];
+  CellIndex cells;
+  cells.sort(s, grid());
+  WcsphForces<QuadraticKernel, LaminarViscosity, false, false> forces(prm, LaminarViscosity::from(prm));
+  forces.evaluate(s, cells);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.id[i] != id) continue;
+    ASSERT_LT(s.p[i], 0.0);
+    EXPECT_GE(s.az[i], kG - 1e-9) << "pulled into the wall beyond gravity";
+    EXPECT_NEAR(s.ax[i], 0.0, 1e-9);
+  }
+}
 
 // Whether the one fluid particle added at (x, z), under the bed, is the one flagged as leaked (and not
 // another, nor none).
