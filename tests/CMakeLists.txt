@@ -84,7 +84,7 @@ add_executable(wavesph_breakwater_tests regression/test_breakwater.cpp regressio
 target_link_libraries(wavesph_breakwater_tests PRIVATE wavesph_io GTest::gtest_main)
 target_compile_definitions(wavesph_breakwater_tests PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            WAVESPH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/runs")
-foreach(t StillWaterForceAndPressureProfileAreHydrostatic DemoCase8RunsThroughAnalyze
+foreach(t StillWaterForceAndPressureProfileAreHydrostatic StillWaterIsHydrostaticWithTheWavesPreset DemoCase8RunsThroughAnalyze
           DemoResumedFromItsLastButOneCheckpointGivesTheSameBits)
   add_test(NAME Breakwater.${t} COMMAND wavesph_breakwater_tests --gtest_filter=Breakwater.${t})
   set_tests_properties(Breakwater.${t} PROPERTIES LABELS regression ENVIRONMENT OMP_NUM_THREADS=1 COST 500)

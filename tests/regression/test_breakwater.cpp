@@ -38,13 +38,15 @@ double mean_over(const Csv& csv, const std::string& col, double t_from) {
   return n > 0 ? s / n : NAN;
 }
 
-TEST(Breakwater, StillWaterForceAndPressureProfileAreHydrostatic) {
-  const Case c = shipped_case("breakwater/still_water", {fmt::format("resolution.dx={}", kDx)});
-  const RunSummary sum = run_quiet(c, "breakwater_still_water", 0);
+// The checks of the still-water run `name` with numerics.preset `preset`.
+void check_still_water(const std::string& name, const std::string& preset) {
+  const Case c = shipped_case("breakwater/still_water",
+                              {fmt::format("resolution.dx={}", kDx), fmt::format("numerics.preset=\"{}\"", preset)});
+  const RunSummary sum = run_quiet(c, name, 0);
   ASSERT_NEAR(sum.clock.t, c.t_end, 1e-12);
   EXPECT_EQ(sum.clock.n_lost, 0u);
   EXPECT_EQ(sum.clock.n_overtopped, 0u);  // still water does not reach the lee
-  const std::string dir = std::string(WAVESPH_TEST_OUTPUT) + "/breakwater_still_water";
+  const std::string dir = std::string(WAVESPH_TEST_OUTPUT) + "/" + name;
 
   // Means over the second half of the run: the start-up's acoustic oscillation (period ~4d/c0 ≈ 0.05 s)
   // averages out; its amplitude left at 1 s is below 1 % of the force.
@@ -71,6 +73,16 @@ TEST(Breakwater, StillWaterForceAndPressureProfileAreHydrostatic) {
     ++checked;
   }
   EXPECT_GE(checked, 8);  // the wetted face is 0.145 m: 9 elements of 2 dx, the top one part dry
+}
+
+TEST(Breakwater, StillWaterForceAndPressureProfileAreHydrostatic) {
+  check_still_water("breakwater_still_water", "reference");
+}
+
+// The same with the waves preset (dummy-particle mound and caisson, Wendland C2 at h/dx = 1.7, density
+// diffusion), with the same tolerances: both of the caisson's forces count the dummy wall's pairs.
+TEST(Breakwater, StillWaterIsHydrostaticWithTheWavesPreset) {
+  check_still_water("breakwater_still_water_waves", "waves");
 }
 
 // The demonstration (cases/breakwater/demo.toml: case 8 in a short flume at dx = 12.5 mm) end to end
