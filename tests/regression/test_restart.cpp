@@ -88,6 +88,23 @@ TEST(RestartDummyWalls, HalfAndResumeOnTwoThreadsGiveTheSameBitsAsOneRunOnOne) {
   expect_same_outputs(out("restart_dummy_straight"), out("restart_dummy_halves"), kSeries);
 }
 
+TEST(RestartWavesPreset, HalfAndResumeOnTwoThreadsGiveTheSameBitsAsOneRunOnOne) {
+  // numerics.preset = "waves": dummy free-slip walls everywhere, the Wendland C2 kernel at h/dx = 1.7 and
+  // density diffusion (its hydrostatic density and its pass over the fluid pairs).
+  auto waves = [] {
+    return load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml",
+                     {"resolution.dx=0.03", "checkpoint.interval=0.02", "checkpoint.keep=3",
+                      "output.snapshot_interval=0.01", "numerics.preset=\"waves\""});
+  };
+  ASSERT_EQ(waves().sph.kernel, "wendland_c2");
+  run_quiet(waves(), "restart_waves_straight", 1, 2 * kHalf);
+  run_quiet(waves(), "restart_waves_halves", 1, kHalf);
+  const RunSummary second = resume_quiet(out("restart_waves_halves"), 2, kHalf);
+  EXPECT_EQ(second.threads, 2);
+  EXPECT_EQ(second.clock.step, 2 * kHalf);
+  expect_same_outputs(out("restart_waves_straight"), out("restart_waves_halves"), kSeries);
+}
+
 TEST(RestartVerlet, HalfAndResumeGiveTheSameBitsAsOneRun) {
   // The Verlet integrator: its history (vx0, vz0, rho0) and its forward step every 50 steps.
   std::vector<std::string> sets{"resolution.dx=0.03", "checkpoint.interval=0", "output.snapshot_interval=0.01",
