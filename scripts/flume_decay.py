@@ -6,7 +6,10 @@ lost per wavelength.
 At each gauge the first harmonic at the wave's ω is fitted by least squares over the window (η = Re{Z e^{iωt}}
 plus a mean); each pair's two complex amplitudes are separated into an incident and a reflected wave of
 linear theory's k, Z_j = A_I e^{−ik x_j} + A_R e^{ik x_j} (Goda & Suzuki 1976, the two-gauge method that
-`wavesph analyze` uses for the gauges in front of a structure), H_I = 2|A_I|. The loss per wavelength is
+`wavesph analyze` uses for the gauges in front of a structure), H_I = 2|A_I|. Beside it, H_z is the mean
+zero-upcrossing (crest-to-trough) height at the pair's gauges: with K_r small it is the incident wave's
+height with all its harmonics, which for a steep wave in intermediate depth (case 8: H/d = 0.37, Ursell
+number 14) is well above the first harmonic's 2|A_I|. The loss per wavelength is
 1 − exp(L·b) of the least-squares line ln H_I = a + b x over the pairs.
 
 The window (default: 8.5 s to the end of the run) must start after the fully developed wave reaches the last
@@ -43,6 +46,15 @@ def harmonic(t, eta, omega):
     return p - 1j * q  # Re{(p − iq)(cos ωt + i sin ωt)} = p cos ωt + q sin ωt
 
 
+def zero_up_height(t, eta):
+    """The mean crest-to-trough height of the complete zero-upcrossing waves (about the mean level)."""
+    ok = np.isfinite(eta)
+    e = eta[ok] - eta[ok].mean()
+    up = np.flatnonzero((e[:-1] < 0) & (e[1:] >= 0))
+    heights = [e[a:b].max() - e[a:b].min() for a, b in zip(up[:-1], up[1:])]
+    return float(np.mean(heights)) if heights else float("nan")
+
+
 def separate(x, z, k):
     """Incident and reflected complex amplitudes from gauges at x with amplitudes z."""
     m = np.column_stack([np.exp(-1j * k * np.asarray(x)), np.exp(1j * k * np.asarray(x))])
@@ -59,6 +71,7 @@ def pairs_of(run, t0, t1):
     if t1 - t0 < 2 * w.T * (1 - 1e-6) or sel.sum() < 10:
         sys.exit(f"{run}: the window {t0:g}–{t1:g} s holds less than two periods ({w.T:g} s) of the gauges' series")
     amp = {n: harmonic(t[sel], data[sel, i], w.omega) for i, n in enumerate(names) if i > 0}
+    height = {n: zero_up_height(t[sel], data[sel, i]) for i, n in enumerate(names) if i > 0}
     rows = []
     for n in names:
         m = re.fullmatch(r"P(\d+)A", n)
@@ -66,7 +79,8 @@ def pairs_of(run, t0, t1):
             continue
         b = f"P{m.group(1)}B"
         a_i, a_r = separate([xs[n], xs[b]], [amp[n], amp[b]], w.k)
-        rows.append(dict(pair=f"P{m.group(1)}", x=xs[n], H_I=2 * abs(a_i), H_R=2 * abs(a_r)))
+        rows.append(dict(pair=f"P{m.group(1)}", x=xs[n], H_I=2 * abs(a_i), H_R=2 * abs(a_r),
+                         H_z=0.5 * (height[n] + height[b])))
     if not rows:
         sys.exit(f"{run}: no gauge pairs PkA/PkB in the case")
     return case, w, rows
@@ -94,11 +108,15 @@ def main():
         results.append((run, case, w, rows, t1))
     w = results[0][2]
     print(f"H = {w.H:g} m, T = {w.T:g} s, d = {w.d:g} m, L = {w.L:.4f} m; window {a.t0:g}–{results[0][4]:g} s")
-    header = "| pair | x [m] | x/L |" + "".join(f" H_I/H {os.path.basename(os.path.normpath(r[0]))} |" for r in results)
+    print("H_I: the first harmonic's incident height (K_r: reflected/incident); H_z: the mean zero-upcrossing "
+          "height of the pair's two gauges (crest to trough, all harmonics)")
+    header = "| pair | x [m] | x/L |" + "".join(f" H_I/H · H_z/H {os.path.basename(os.path.normpath(r[0]))} |"
+                                                for r in results)
     print(header)
     print("|" + "---|" * (3 + len(results)))
     for i, row in enumerate(results[0][3]):
-        cells = "".join(f" {r[3][i]['H_I'] / r[2].H:.3f} (K_r {r[3][i]['H_R'] / r[3][i]['H_I']:.2f}) |" for r in results)
+        cells = "".join(f" {r[3][i]['H_I'] / r[2].H:.3f} (K_r {r[3][i]['H_R'] / r[3][i]['H_I']:.2f}) · "
+                        f"{r[3][i]['H_z'] / r[2].H:.3f} |" for r in results)
         print(f"| {row['pair']} | {row['x']:.3f} | {row['x'] / w.L:.2f} |{cells}")
     print("| loss per L | | |" + "".join(f" {100 * loss_per_wavelength(r[3], r[2]):.1f} % |" for r in results))
     if a.plot:
@@ -109,12 +127,14 @@ def main():
 
         fig, ax = plt.subplots(figsize=(7, 4))
         for run, case, wr, rows, _ in results:
-            ax.plot([r["x"] / wr.L for r in rows], [r["H_I"] / wr.H for r in rows], "o-",
-                    label=os.path.basename(os.path.normpath(run)))
+            name = os.path.basename(os.path.normpath(run))
+        line = ax.plot([r["x"] / wr.L for r in rows], [r["H_I"] / wr.H for r in rows], "o-", label=f"{name} H_I")[0]
+        ax.plot([r["x"] / wr.L for r in rows], [r["H_z"] / wr.H for r in rows], "s--", color=line.get_color(),
+                mfc="none", label=f"{name} H_z")
         ax.axhline(1.0, color="k", lw=0.8)
         ax.axhline(0.95, color="k", lw=0.8, ls=":")
         ax.set_xlabel("x / L from the paddle")
-        ax.set_ylabel("incident height H_I / H")
+        ax.set_ylabel("H_I / H (first harmonic), H_z / H (crest to trough)")
         lowest = min(r["H_I"] / wr.H for _, _, wr, rows, _ in results for r in rows)
         ax.set_ylim(min(0.4, lowest - 0.05), 1.1)
         ax.legend(fontsize=8)
