@@ -128,9 +128,9 @@ def main():
         fig, ax = plt.subplots(figsize=(7, 4))
         for run, case, wr, rows, _ in results:
             name = os.path.basename(os.path.normpath(run))
-        line = ax.plot([r["x"] / wr.L for r in rows], [r["H_I"] / wr.H for r in rows], "o-", label=f"{name} H_I")[0]
-        ax.plot([r["x"] / wr.L for r in rows], [r["H_z"] / wr.H for r in rows], "s--", color=line.get_color(),
-                mfc="none", label=f"{name} H_z")
+            line = ax.plot([r["x"] / wr.L for r in rows], [r["H_I"] / wr.H for r in rows], "o-", label=f"{name} H_I")[0]
+            ax.plot([r["x"] / wr.L for r in rows], [r["H_z"] / wr.H for r in rows], "s--", color=line.get_color(),
+                    mfc="none", label=f"{name} H_z")
         ax.axhline(1.0, color="k", lw=0.8)
         ax.axhline(0.95, color="k", lw=0.8, ls=":")
         ax.set_xlabel("x / L from the paddle")
