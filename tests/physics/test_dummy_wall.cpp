@@ -33,6 +33,16 @@ SphParams params() {
   return p;
 }
 
+// A wall particle of `type` in row `row` (0, 1, 2) of a three-row wall with normal (nx, nz), spacing dx.
+void push_wall(Particles& s, std::uint8_t type, Kind kind, double x, double z, double nx, double nz, int row) {
+  const std::size_t k = s.push(kind, x, z, kRho0 * kDx * kDx, kRho0);
+  s.nx[k] = nx;
+  s.nz[k] = nz;
+  s.wall_db[k] = kDx;
+  s.wall_type[k] = type;
+  s.wall_leak_depth[k] = (2 - row) * kDx + 0.5 * kDx;  // half a spacing beyond the third row
+}
+
 // Fluid on the lattice (i dx, j dx), 0 < x ≤ 0.15, 0 < z ≤ kDepth, jittered by up to `jitter`·dx; under it a
 // bed (z = 0, −dx, −2dx) and at x = 0 a paddle (x = 0, −dx, −2dx, over the fluid's height) of the given wall
 // type; the bed's particles are Kind::kWall, the paddle's Kind::kPiston.
@@ -50,17 +60,9 @@ Particles scene(std::uint8_t type, double jitter, unsigned seed) {
       s.vz[k] = 0.3 * jitter * u(rng);
     }
   }
-  auto wall = [&](Kind kind, double x, double z, double nx, double nz, int row) {
-    const std::size_t k = s.push(kind, x, z, kRho0 * kDx * kDx, kRho0);
-    s.nx[k] = nx;
-    s.nz[k] = nz;
-    s.wall_db[k] = kDx;
-    s.wall_type[k] = type;
-    s.wall_leak_depth[k] = (2 - row) * kDx + 0.5 * kDx;  // half a spacing beyond the third row
-  };
   for (int l = 0; l < 3; ++l) {
-    for (int i = -2; i <= 18; ++i) wall(Kind::kWall, i * kDx, -l * kDx, 0, 1, l);
-    for (int j = 1; j <= 12; ++j) wall(Kind::kPiston, -l * kDx, j * kDx, 1, 0, l);
+    for (int i = -2; i <= 18; ++i) push_wall(s, type, Kind::kWall, i * kDx, -l * kDx, 0, 1, l);
+    for (int j = 1; j <= 12; ++j) push_wall(s, type, Kind::kPiston, -l * kDx, j * kDx, 1, 0, l);
   }
   return s;
 }
@@ -257,15 +259,8 @@ TEST(DummyWall, NoSlipForcesMatchBruteForce) { expect_forces_match_brute_force<S
 TEST(DummyWall, AParticleInTensionIsNotPulledIntoTheWall) {
   const SphParams prm = params();
   Particles s;
-  auto wall = [&](double x, double z, int row) {
-    const std::size_t k = s.push(Kind::kWall, x, z, kRho0 * kDx * kDx, kRho0);
-    s.nz[k] = 1;
-    s.wall_db[k] = kDx;
-    s.wall_type[k] = type_of<Slip::kFree>();
-    s.wall_leak_depth[k] = (2 - row) * kDx + 0.5 * kDx;
-  };
   for (int l = 0; l < 3; ++l) {
-    for (int i = -5; i <= 5; ++i) wall(0.05 + i * kDx, -l * kDx, l);
+    for (int i = -5; i <= 5; ++i) push_wall(s, type_of<Slip::kFree>(), Kind::kWall, 0.05 + i * kDx, -l * kDx, 0, 1, l);
   }
   const std::size_t k = s.push(Kind::kFluid, 0.05, 0.8 * kDx, kRho0 * kDx * kDx, 0.995 * kRho0);  // P < 0
   const std::uint32_t id = s.id[k];

@@ -42,6 +42,8 @@ double mean_over(const Csv& csv, const std::string& col, double t_from) {
 void check_still_water(const std::string& name, const std::string& preset) {
   const Case c = shipped_case("breakwater/still_water",
                               {fmt::format("resolution.dx={}", kDx), fmt::format("numerics.preset=\"{}\"", preset)});
+  ASSERT_EQ(c.preset, preset);
+  for (const WallSpec& w : c.walls) ASSERT_EQ(w.type, preset == "waves" ? 1 : 0) << w.name;  // dummy_free_slip, repulsive
   const RunSummary sum = run_quiet(c, name, 0);
   ASSERT_NEAR(sum.clock.t, c.t_end, 1e-12);
   EXPECT_EQ(sum.clock.n_lost, 0u);

@@ -70,39 +70,35 @@ TEST_F(Restart, ResumedTwiceFromTheMiddleOfAnInterval) {
   expect_same_outputs(straight(), out("restart_thirds"), kSeries);
 }
 
+// The demo at dx = 0.03 with `sets`: N steps on one thread, then a resume for N more on two, gives the bytes
+// of 2N steps straight on one (the restart and the thread-count identity at once). Runs NAME_straight and
+// NAME_halves.
+void expect_halves_on_two_threads_match_one_run(const std::string& name, const std::vector<std::string>& sets) {
+  std::vector<std::string> all{"resolution.dx=0.03", "checkpoint.interval=0.02", "checkpoint.keep=3",
+                               "output.snapshot_interval=0.01"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml", all);
+  run_quiet(c, name + "_straight", 1, 2 * kHalf);
+  run_quiet(c, name + "_halves", 1, kHalf);
+  const RunSummary second = resume_quiet(out(name + "_halves"), 2, kHalf);
+  EXPECT_EQ(second.threads, 2);
+  EXPECT_EQ(second.clock.step, 2 * kHalf);
+  expect_same_outputs(out(name + "_straight"), out(name + "_halves"), kSeries);
+}
+
 TEST(RestartDummyWalls, HalfAndResumeOnTwoThreadsGiveTheSameBitsAsOneRunOnOne) {
   // Every wall of dummy particles (physics/dummy_wall.hpp): the bed and the paddle no-slip, the mound and
   // the caisson free-slip. Their pressures are extrapolated from the fluid before every evaluation and the
-  // paddle's layers move with it; the second half on two threads also checks the thread-count identity.
-  auto dummy = [] {
-    return load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml",
-                     {"resolution.dx=0.03", "checkpoint.interval=0.02", "checkpoint.keep=3",
-                      "output.snapshot_interval=0.01", "geometry.wall[0].type=\"dummy_no_slip\"",
-                      "geometry.wall[1].type=\"dummy_no_slip\"", "breakwater.wall_type=\"dummy_free_slip\""});
-  };
-  run_quiet(dummy(), "restart_dummy_straight", 1, 2 * kHalf);
-  run_quiet(dummy(), "restart_dummy_halves", 1, kHalf);
-  const RunSummary second = resume_quiet(out("restart_dummy_halves"), 2, kHalf);
-  EXPECT_EQ(second.threads, 2);
-  EXPECT_EQ(second.clock.step, 2 * kHalf);
-  expect_same_outputs(out("restart_dummy_straight"), out("restart_dummy_halves"), kSeries);
+  // paddle's layers move with it.
+  expect_halves_on_two_threads_match_one_run(
+      "restart_dummy", {"geometry.wall[0].type=\"dummy_no_slip\"", "geometry.wall[1].type=\"dummy_no_slip\"",
+                        "breakwater.wall_type=\"dummy_free_slip\""});
 }
 
 TEST(RestartWavesPreset, HalfAndResumeOnTwoThreadsGiveTheSameBitsAsOneRunOnOne) {
   // numerics.preset = "waves": dummy free-slip walls everywhere, the Wendland C2 kernel at h/dx = 1.7 and
   // density diffusion (its hydrostatic density and its pass over the fluid pairs).
-  auto waves = [] {
-    return load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml",
-                     {"resolution.dx=0.03", "checkpoint.interval=0.02", "checkpoint.keep=3",
-                      "output.snapshot_interval=0.01", "numerics.preset=\"waves\""});
-  };
-  ASSERT_EQ(waves().sph.kernel, "wendland_c2");
-  run_quiet(waves(), "restart_waves_straight", 1, 2 * kHalf);
-  run_quiet(waves(), "restart_waves_halves", 1, kHalf);
-  const RunSummary second = resume_quiet(out("restart_waves_halves"), 2, kHalf);
-  EXPECT_EQ(second.threads, 2);
-  EXPECT_EQ(second.clock.step, 2 * kHalf);
-  expect_same_outputs(out("restart_waves_straight"), out("restart_waves_halves"), kSeries);
+  expect_halves_on_two_threads_match_one_run("restart_waves", {"numerics.preset=\"waves\""});
 }
 
 TEST(RestartVerlet, HalfAndResumeGiveTheSameBitsAsOneRun) {

@@ -144,6 +144,7 @@ void check_dummy_tank(const char* type) {
 }
 
 TEST(StillTank, DummyFreeSlipWallsHydrostaticNoParticleThroughAWall) { check_dummy_tank("dummy_free_slip"); }
+TEST(StillTank, DummyNoSlipWallsHydrostaticNoParticleThroughAWall) { check_dummy_tank("dummy_no_slip"); }
 
 // The waves preset (numerics.preset = "waves": dummy free-slip walls, Wendland C2 at h/dx = 1.7, density
 // diffusion δ = 0.1; the tank's own artificial viscosity and kernel correction kept) at dx = 0.02 m for the
@@ -153,10 +154,10 @@ TEST(StillTank, WavesPresetHydrostaticWithinOnePercentOver10s) {
   const StillTankRun r("still_tank_waves", {"numerics.preset=\"waves\"", "resolution.dx=0.02", "time.end=10",
                                             "output.snapshot_interval=2"}, 10.0);
   ASSERT_EQ(r.c.sph.kernel, "wendland_c2");
+  ASSERT_EQ(r.c.walls.at(0).type, 1);  // dummy_free_slip
   check_no_particle_through_a_wall(r);
   check_pressure_is_hydrostatic(r, 0.01);
 }
-TEST(StillTank, DummyNoSlipWallsHydrostaticNoParticleThroughAWall) { check_dummy_tank("dummy_no_slip"); }
 
 }  // namespace
 }  // namespace wavesph
