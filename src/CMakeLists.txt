@@ -33,7 +33,8 @@ add_library(wavesph_io
   io/json_writer.cpp
   io/progress.cpp
   io/run.cpp
-  io/toml_section.cpp)
+  io/toml_section.cpp
+  io/wall_lattice.cpp)
 target_link_libraries(wavesph_io PUBLIC wavesph_physics tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(wavesph_io PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(wavesph_io PRIVATE ${HDF5_C_LIBRARIES})

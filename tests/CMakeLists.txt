@@ -26,6 +26,7 @@ add_executable(wavesph_unit_tests
   physics/test_shepard_filter.cpp
   io/test_case_file.cpp
   io/test_geometry.cpp
+  io/test_wall_lattice.cpp
   io/test_checkpoint.cpp
   io/test_formulas_report.cpp
   io/test_csv_table.cpp

@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "io/wall_lattice.hpp"
 #include "physics/eos.hpp"
 #include "physics/repulsive_wall.hpp"
 #include "physics/solver_registry.hpp"
@@ -81,8 +82,8 @@ std::optional<double> available_memory() {
   return std::nullopt;
 }
 
-// Rows a dummy wall needs: the fluid's first row stands about dx from the wall line, and its kernel reaches
-// 2h, so the layers go at least 2h − dx/2 behind the line.
+// Rows a dummy wall needs: the fluid's first row stands about dx from the wall's (exactly, on its axis-aligned
+// segments: wall_lattice.hpp), and its kernel reaches 2h, so the layers go at least 2h − dx/2 behind the line.
 int dummy_layers(const WallSpec& w, double dx, double h) {
   if (w.layers > 0) return w.layers;
   return 1 + static_cast<int>(std::floor((2.0 * h - 0.5 * dx) / dx + 1e-9));
@@ -240,9 +241,10 @@ std::vector<Corner> wall_corners(const std::vector<WallSpec>& walls, std::size_t
 // of the two segments leave a wedge behind it empty; there the corner gets the lattice r − i dx n₁ − j dx n₂
 // (i, j < layers, no deeper behind either segment than the rows) of the two segments' normals instead of its
 // own row's layers. Points within half a spacing of a wall particle already placed are left out, the row's
-// own included.
+// own included. x_shift: how far the rows were moved along x onto the fluid's lattice (wall_lattice.hpp),
+// so that a paddle's offsets count from its own line, where the piston puts it.
 void add_dummy_layers(Particles& s, std::size_t first, const WallSpec& w, const std::vector<Corner>& corners,
-                      int layers, double dx, double rho0, PlacedWallPoints& placed) {
+                      int layers, double dx, double rho0, double x_shift, PlacedWallPoints& placed) {
   auto at_corner = [&](double x, double z) {
     for (const Corner& c : corners) {
       if (std::hypot(c.at[0] - x, c.at[1] - z) < 1e-9 * dx) return true;
@@ -267,7 +269,7 @@ void add_dummy_layers(Particles& s, std::size_t first, const WallSpec& w, const 
     s.nz[j] = nz;
     s.wall_db[j] = db_row;
     s.wall_type[j] = w.type;
-    s.wall_offset[j] = x - x_row;
+    s.wall_offset[j] = x - (x_row - x_shift);  // from the wall's own line (a paddle's moves it)
     placed.add(x, z);
   };
   for (const RowPoint& r : row) place(r.x, r.z, r.nx, r.nz, r.db, r.x, 0);
@@ -376,7 +378,11 @@ Scene build_scene(const Case& c) {
   sc.sph.c0 = c.sph.sound_coef * std::sqrt(c.gravity * sc.sph.depth);
   const TaitEos eos(c.sph.rho0, sc.sph.c0);
 
-  // Fluid: lattice points i·dx, j·dx inside each region, at least dx/2 from every wall.
+  // The walls as their particles stand: a dummy wall's axis-aligned segments on the lattice.
+  const std::vector<WallSpec> walls = dummy_walls_on_lattice(c.walls, dx);
+
+  // Fluid: lattice points i·dx, j·dx inside each region, at least dx/2 from every wall (so exactly dx from
+  // a dummy wall's axis-aligned rows).
   const double tol = 1e-9 * dx;
   std::vector<Point> placed;
   for (const FluidSpec& f : c.fluids) {
@@ -401,7 +407,7 @@ Scene build_scene(const Case& c) {
         // Half-open (min, max]: a region that starts at a wall gets its first row dx away from it.
         if (!(p[0] > b.x_lo + tol && p[0] <= b.x_hi + tol && p[1] > b.z_lo + tol && p[1] <= b.z_hi + tol)) continue;
         if (f.shape == FluidSpec::Shape::kPolygon && !inside_polygon(f.points, p)) continue;
-        const double d = signed_wall_distance(c.walls, p);
+        const double d = signed_wall_distance(walls, p);
         if (d < -tol) {
           if (f.shape == FluidSpec::Shape::kBelowLevel) continue;  // "inside the walls" by definition
           throw InputError(fmt::format("{}: {}: the fluid reaches outside the walls (the point [{:.6g}, {:.6g}] "
@@ -434,16 +440,16 @@ Scene build_scene(const Case& c) {
 
   const double wall_mass = c.sph.rho0 * dx * dx;
   PlacedWallPoints dummy_points(0.5 * std::min(dx, c.wall_spacing));
-  for (std::size_t iw = 0; iw < c.walls.size(); ++iw) {
-    const WallSpec& w = c.walls[iw];
+  for (std::size_t iw = 0; iw < walls.size(); ++iw) {
+    const WallSpec& w = walls[iw];
     const bool paddle = c.wavemaker && c.wavemaker->wall == w.name;
     const bool caisson = c.breakwater && w.name == "caisson";
     const std::size_t first = sc.particles.size();
     add_wall(sc.particles, w, paddle ? Kind::kPiston : caisson ? Kind::kCaisson : Kind::kWall, c.wall_spacing,
              wall_mass, c.sph.rho0);
     if (w.type != kRepulsiveWallType) {
-      add_dummy_layers(sc.particles, first, w, wall_corners(c.walls, iw), dummy_layers(w, dx, c.sph.h), dx, c.sph.rho0,
-                       dummy_points);
+      add_dummy_layers(sc.particles, first, w, wall_corners(walls, iw), dummy_layers(w, dx, c.sph.h), dx, c.sph.rho0,
+                       w.points[0][0] - c.walls[iw].points[0][0], dummy_points);
       continue;
     }
     using F = WallSpec::DepthFactor;
