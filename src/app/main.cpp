@@ -93,6 +93,10 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   if (!c.description.empty()) fmt::print("                {}\n", c.description);
   fmt::print("particles       {} fluid + {} wall = {}\n", sc.n_fluid, sc.n_wall, sc.n_fluid + sc.n_wall);
   if (sc.n_near_wall) fmt::print("                ({} lattice points left empty within dx/2 of a wall)\n", sc.n_near_wall);
+  if (sc.lattice_shift > 0) {
+    fmt::print("                (dummy walls' horizontal and vertical segments moved onto the fluid's lattice, "
+               "by up to {:.3g} mm)\n", 1e3 * sc.lattice_shift);
+  }
   fmt::print("dx, h           {:g} m, {:.5g} m (h/dx = {:.4g})\n", p.dx, p.h, p.h / p.dx);
   fmt::print("depth d         {:.5g} m (still-water level z = {:.5g} m)\n", p.depth, p.z_swl);
   fmt::print("c0              {:.5g} m/s (c_s = {:g}), B = {:.5g} Pa\n", p.c0, p.sound_coef,

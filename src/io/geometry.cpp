@@ -380,6 +380,13 @@ Scene build_scene(const Case& c) {
 
   // The walls as their particles stand: a dummy wall's axis-aligned segments on the lattice.
   const std::vector<WallSpec> walls = dummy_walls_on_lattice(c.walls, dx);
+  for (std::size_t iw = 0; iw < walls.size(); ++iw) {
+    for (std::size_t k = 0; k < walls[iw].points.size(); ++k) {
+      const Point& a = walls[iw].points[k];
+      const Point& b = c.walls[iw].points[k];
+      sc.lattice_shift = std::max(sc.lattice_shift, std::hypot(a[0] - b[0], a[1] - b[1]));
+    }
+  }
 
   // Fluid: lattice points i·dx, j·dx inside each region, at least dx/2 from every wall (so exactly dx from
   // a dummy wall's axis-aligned rows).

@@ -22,6 +22,7 @@ struct Scene {
   CellGrid grid;
   std::size_t n_fluid = 0, n_wall = 0;
   std::size_t n_near_wall = 0;  // lattice points left empty because they were within dx/2 of a wall
+  double lattice_shift = 0;     // how far the dummy walls' vertices moved onto the lattice, at most [m]
   std::optional<PistonParams> piston;  // the wavemaker, with its wave at the scene's depth
   std::optional<CaissonFace> caisson;  // the breakwater's caisson face, where the force is measured
   std::vector<CaissonFace> caisson_variants;  // the same face with other control volumes (sensitivity)

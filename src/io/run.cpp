@@ -405,6 +405,10 @@ void log_header(Log& log, const Case& c, const Scene& scene, const Stepper& step
   log.line(fmt::format("{} fluid + {} wall particles, dx = {:g} m, h = {:.4g} m, c0 = {:.4g} m/s, d = {:.4g} m | {}",
                        scene.n_fluid, scene.n_wall, scene.sph.dx, scene.sph.h, scene.sph.c0, scene.sph.depth,
                        stepper.describe()));
+  if (scene.lattice_shift > 0) {
+    log.line(fmt::format("dummy walls: horizontal and vertical segments moved onto the fluid's lattice, by up to "
+                         "{:.3g} mm", 1e3 * scene.lattice_shift));
+  }
   log.line(fmt::format("running to t = {:g} s into {}", t_end, dir.string()));
   if (scene.piston) {
     const PistonParams& pp = *scene.piston;
