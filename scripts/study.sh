@@ -17,16 +17,36 @@
 # A checkpoint resumes only with the build that wrote it: for a study that spans changes to the code,
 # point WAVESPH at a copy of the binary.
 #
+#
+# On a Slurm cluster (--slurm) the cases run side by side, one task of a job array each (--cpus processors
+# per task, --time per run of a task), and the analysis as a job that waits for them all. A task stopped at
+# its time limit checkpoints (Slurm's SIGTERM --signal-time s before the limit) and requeues itself; it goes
+# on from that checkpoint until its case reaches the end. --dry-run prints the job scripts instead.
+# scripts/study_slurm.sh says more.
+#
 # Usage: scripts/study.sh [OUT] [--cases 1,8,14] [--threads N] [--end-time T] [--from T] [--set key=value]…
 #                         [--no-plots]
-#   OUT         the study's directory (default runs/study in the repository)
-#   --cases     the case numbers, 1 to 14 (default all)
-#   --end-time  run each case to T [s] instead of its time.end (40 s)
-#   --from      the analysis's statistics from T [s] (default 10 s, as the study)
-#   --no-plots  the reports without their PNG plots
+#        scripts/study.sh [OUT] --slurm [--cpus N] [--time LIMIT] [--signal-time S] [--partition P]
+#                         [--account A] [--dry-run] [--cases …] [--end-time T] [--from T] [--set …] [--no-plots]
+#        scripts/study.sh [OUT] --status
+#   OUT            the study's directory (default runs/study in the repository)
+#   --cases        the case numbers, 1 to 14 (default all)
+#   --threads      OpenMP threads of each case (default: wavesph's, all the processors)
+#   --end-time     run each case to T [s] instead of its time.end (40 s)
+#   --from         the analysis's statistics from T [s] (default 10 s, as the study)
+#   --no-plots     the reports without their PNG plots
+#   --slurm        submit the study to Slurm (sbatch) instead of running it here
+#   --cpus         processors per case on Slurm, its threads (default 2)
+#   --time         the time limit of each run of a task, as sbatch --time (default 24:00:00); a case that
+#                  needs longer is requeued and resumed as often as it takes
+#   --signal-time  seconds before the time limit at which the case is told to checkpoint (default 120)
+#   --partition, --account   as sbatch's
+#   --dry-run      with --slurm: print the job scripts and the commands that would submit them
+#   --status       each case's simulated time, state, steps/s and Slurm job; a failed run's error
 # WAVESPH=path/to/wavesph uses that binary instead of building build/release/wavesph.
 # Exit status: 2 for bad arguments or a study already running in OUT; that of the first case that did not
-# finish (4: stopped after a checkpoint, call again to go on); else that of `wavesph analyze`.
+# finish (4: stopped after a checkpoint, call again to go on); else that of `wavesph analyze`; with --slurm,
+# 0 once the jobs are submitted; with --status, 0.
 set -uo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 usage() { sed -n '2,/^set -uo/p' "$0" | sed '$d; s/^# \{0,1\}//'; }
@@ -34,12 +54,18 @@ bad() { echo "study.sh: $*" >&2; exit 2; }
 out=$repo/runs/study
 cases=$(seq 1 14)
 threads=() end=() from=() sets=() plots=()
+mode=local task=0 slurm_dry_run=0
+slurm_cpus=2 slurm_time=24:00:00 slurm_signal=120 slurm_partition="" slurm_account=""
 if [[ $# -gt 0 && $1 != -* ]]; then out=$1; shift; fi
 while [[ $# -gt 0 ]]; do
   case $1 in
     -h|--help) usage; exit 0 ;;
     --no-plots) plots=(--no-plots); shift; continue ;;
-    --cases|--threads|--end-time|--from|--set) ;;
+    --slurm) mode=slurm; shift; continue ;;
+    --status) mode=status; shift; continue ;;
+    --dry-run) slurm_dry_run=1; shift; continue ;;
+    --task) task=1; shift; continue ;;  # one case of a study on Slurm (the job array's tasks): no analysis
+    --cases|--threads|--end-time|--from|--set|--cpus|--time|--signal-time|--partition|--account) ;;
     *) bad "unknown argument '$1' (see --help)" ;;
   esac
   [[ $# -ge 2 ]] || bad "$1 needs a value (see --help)"
@@ -49,9 +75,29 @@ while [[ $# -gt 0 ]]; do
     --end-time) end=(--end-time "$2") ;;
     --from) from=(--from "$2") ;;
     --set) sets+=(--set "$2") ;;
+    --cpus) slurm_cpus=$2 ;;
+    --time) slurm_time=$2 ;;
+    --signal-time) slurm_signal=$2 ;;
+    --partition) slurm_partition=$2 ;;
+    --account) slurm_account=$2 ;;
   esac
   shift 2
 done
+((slurm_dry_run)) && [[ $mode != slurm ]] && bad "--dry-run goes with --slurm"
+if [[ $mode == slurm ]]; then
+  ((task)) && bad "--task and --slurm do not go together"
+  [[ ${#threads[@]} -eq 0 ]] || bad "--threads: on Slurm each case has --cpus threads"
+  [[ $slurm_cpus =~ ^[1-9][0-9]*$ ]] || bad "--cpus: '$slurm_cpus' is not a processor count ≥ 1"
+  . "$repo/scripts/study_slurm.sh"
+  limit=$(slurm_seconds "$slurm_time") ||
+    bad "--time: '$slurm_time' is not a Slurm time limit (minutes, [hours:]minutes:seconds, days-hours[:minutes[:seconds]])"
+  [[ $slurm_signal =~ ^[0-9]+$ ]] && ((slurm_signal <= 65535)) ||
+    bad "--signal-time: '$slurm_signal' is not a count of seconds in [0, 65535]"
+  ((slurm_signal < limit)) || bad "--signal-time: $slurm_signal s is not within the time limit (--time $slurm_time: $limit s)"
+  for v in "$slurm_partition" "$slurm_account"; do
+    [[ $v =~ ^[A-Za-z0-9_.,-]*$ ]] || bad "--partition/--account: '$v' is not a Slurm name"
+  done
+fi
 set -f  # no globbing of the case list
 [[ -n ${cases// /} ]] || bad "--cases: no case given"
 declare -A seen=()
@@ -67,17 +113,6 @@ fi
 [[ ${#from[@]} -eq 0 || ${from[1]} =~ $number ]] || bad "--from: '${from[1]}' is not a time ≥ 0 [s]"
 
 out=$(realpath -m -- "$out")
-mkdir -p "$out" || exit 1
-exec 9>"$out/.lock" || bad "cannot open $out/.lock"
-flock -n 9 || bad "another study.sh, or a case it started, is working in $out"
-if [[ -n ${WAVESPH:-} ]]; then
-  exe=$(command -v -- "$WAVESPH") && exe=$(realpath -- "$exe") || bad "WAVESPH=$WAVESPH: no such program"
-else
-  exe=$repo/build/release/wavesph
-  "$repo/scripts/build.sh" release wavesph >/dev/null || exit 1
-fi
-cd "$repo"
-
 # The case's end: --end-time, else time.end of the run directory's case.toml.
 end_of() {
   if [[ ${#end[@]} -gt 0 ]]; then echo "${end[1]}"; return; fi
@@ -85,6 +120,33 @@ end_of() {
 }
 # The simulated time the run reached: the last row of its diagnostics.
 reached_of() { tail -n 1 "$1/series/diagnostics.csv" | cut -d, -f1; }
+if [[ $mode == status ]]; then
+  . "$repo/scripts/study_status.sh"
+  study_status
+  exit 0
+fi
+
+# OUT/.lock: held exclusively by a study on this machine, shared by the tasks of a study on Slurm (so that
+# neither runs beside the other); OUT/.caseNN.lock: held by whatever runs case NN, and by the case itself.
+((slurm_dry_run)) || mkdir -p "$out" || exit 1
+if ((task)); then
+  [[ $(wc -w <<< "$cases") -eq 1 ]] || bad "--task: one case"
+  exec 9>"$out/.lock" && flock -s -n 9 || bad "a study.sh works in $out on this machine"
+elif [[ $mode == local ]]; then
+  exec 9>"$out/.lock" || bad "cannot open $out/.lock"
+  flock -n 9 || bad "another study.sh, or a case it started, is working in $out"
+fi
+if [[ -n ${WAVESPH:-} ]]; then
+  exe=$(command -v -- "$WAVESPH") && exe=$(realpath -- "$exe") || bad "WAVESPH=$WAVESPH: no such program"
+else
+  exe=$repo/build/release/wavesph
+  ((slurm_dry_run)) || "$repo/scripts/build.sh" release wavesph >/dev/null || exit 1
+fi
+cd "$repo"
+if [[ $mode == slurm ]]; then
+  slurm_submit
+  exit 0
+fi
 
 # A stop (SIGINT, SIGTERM, SIGHUP) is passed on once, as SIGTERM, to the running case, which checkpoints and
 # exits 4 (SIGINT could be ignored by a command started in the background before its handler is set);
@@ -108,6 +170,7 @@ for n in $cases; do
   dir=$out/case$nn
   dirs+=("$dir")
   stop_if_asked
+  exec 8>"$out/.case$nn.lock" && flock -n 8 || bad "case $nn runs already (another task of the study?)"
   goal=$(end_of "$dir" 2>/dev/null)
   if [[ -f $dir/study_done && -n $goal ]] &&
      awk -v a="$(cat "$dir/study_done")" -v b="$goal" 'BEGIN { exit !(a != "" && a + 1e-9 >= b + 0) }'; then
@@ -132,7 +195,9 @@ for n in $cases; do
     exit "$status"
   fi
   reached_of "$dir" > "$dir/study_done"
+  exec 8>&-
 done
+((task)) && exit 0
 stop_if_asked
 sweep=()
 [[ ${#dirs[@]} -gt 1 ]] && sweep=(-o "$out/sweep_report")
