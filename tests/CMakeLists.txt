@@ -72,6 +72,9 @@ add_test(NAME cli_study_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_stu
 set_tests_properties(cli_study_slurm PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 SKIP_RETURN_CODE 77 COST 3000
                      TIMEOUT 1500)
 
+# A --gtest_filter that matches no test (a name misspelt here) runs nothing and exits 0: fail it.
+set(no_test_ran "\\[==========\\] 0 tests from 0 test suites ran")
+
 # The wave flume: each run is one test (one thread each, so that ctest -j2 runs two side by side); the
 # absorption comparison needs both absorption runs (CTest fixtures).
 add_executable(wavesph_flume_tests regression/test_flume.cpp regression/run_helpers.cpp)
@@ -80,7 +83,8 @@ target_compile_definitions(wavesph_flume_tests PRIVATE WAVESPH_SOURCE_DIR="${PRO
                            WAVESPH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/runs")
 foreach(t GenerationWavelengthAndHeightAtThePaddle AbsorptionOnRun AbsorptionOffRun AbsorptionKeepsTheWaveInFrontOfTheWallSteady)
   add_test(NAME Flume.${t} COMMAND wavesph_flume_tests --gtest_filter=Flume.${t})
-  set_tests_properties(Flume.${t} PROPERTIES LABELS regression ENVIRONMENT OMP_NUM_THREADS=1 COST 1000)
+  set_tests_properties(Flume.${t} PROPERTIES LABELS regression ENVIRONMENT OMP_NUM_THREADS=1 COST 1000
+                       FAIL_REGULAR_EXPRESSION "${no_test_ran}")
 endforeach()
 # COST: ctest -j2 starts the longest first. The generation run (about 6 min) goes beside the two absorption
 # runs (about 3.5 min each, one after the other); the short tests fill in after it.
@@ -96,7 +100,8 @@ target_compile_definitions(wavesph_breakwater_tests PRIVATE WAVESPH_SOURCE_DIR="
 foreach(t StillWaterForceAndPressureProfileAreHydrostatic StillWaterIsHydrostaticWithTheWavesPreset DemoCase8RunsThroughAnalyze
           DemoResumedFromItsLastButOneCheckpointGivesTheSameBits)
   add_test(NAME Breakwater.${t} COMMAND wavesph_breakwater_tests --gtest_filter=Breakwater.${t})
-  set_tests_properties(Breakwater.${t} PROPERTIES LABELS regression ENVIRONMENT OMP_NUM_THREADS=1 COST 500)
+  set_tests_properties(Breakwater.${t} PROPERTIES LABELS regression ENVIRONMENT OMP_NUM_THREADS=1 COST 500
+                       FAIL_REGULAR_EXPRESSION "${no_test_ran}")
 endforeach()
 # The demo run (about 6 min) first after the fixtures, beside the flume generation run.
 set_tests_properties(Breakwater.DemoCase8RunsThroughAnalyze PROPERTIES COST 3000 FIXTURES_SETUP breakwater_demo)
