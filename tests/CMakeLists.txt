@@ -108,7 +108,12 @@ set_tests_properties(Breakwater.DemoCase8RunsThroughAnalyze PROPERTIES COST 3000
 set_tests_properties(Breakwater.DemoResumedFromItsLastButOneCheckpointGivesTheSameBits PROPERTIES
                      FIXTURES_REQUIRED breakwater_demo PROCESSORS 2)
 
-# Checkpoints from the command line: SIGTERM, SIGKILL at random instants, a full disk (tests/app/test_checkpoint.sh).
+# Checkpoints from the command line: SIGTERM, SIGKILL at random instants (tests/app/test_checkpoint.sh).
 add_test(NAME cli_checkpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/test_checkpoint.sh $<TARGET_FILE:wavesph>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_checkpoint)
 set_tests_properties(cli_checkpoint PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+# A full disk (a tmpfs in a mount namespace of unshare); status 77, reported as skipped, where that is not
+# allowed.
+add_test(NAME cli_full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/test_full_disk.sh $<TARGET_FILE:wavesph>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_full_disk)
+set_tests_properties(cli_full_disk PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 SKIP_RETURN_CODE 77)

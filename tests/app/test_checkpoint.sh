@@ -2,10 +2,8 @@
 # Checkpoints from the command line: SIGTERM stops a run after its step with status 4 and
 # `wavesph resume` continues it; runs killed with SIGKILL at random instants (also inside checkpoint
 # writes: one every few steps) and resumed each time end with the series of a run never stopped, byte
-# for byte; a full disk (a 1.5 MB tmpfs, in a private mount namespace of `unshare`; skipped where that is
-# not allowed) stops the run with the cause and status 1, the previous checkpoint valid, and the run
-# resumes once there is room; a series write that fails (a file-size limit) stops the run with the cause;
-# a changed case is refused. The coarse breakwater demo, one thread.
+# for byte; a series write that fails (a file-size limit) stops the run with the cause; a changed case is
+# refused. The coarse breakwater demo, one thread. (A full disk: test_full_disk.sh.)
 # Usage: test_checkpoint.sh WAVESPH SOURCE_DIR WORK_DIR
 set -u
 exe=$1 src=$2 work=$3
@@ -27,8 +25,9 @@ expect 0 "DIR.*REQUIRED" -- "$exe" resume --help
 expect 2 "no case.toml" -- "$exe" resume "$work"
 one_line
 
-# SIGTERM: status 4 after a checkpoint, then resumed to the end.
-"$exe" run "$case_file" -o "$work/term" --threads 1 --end-time $end "${sets[@]}" > /dev/null 2> "$work/term.err" &
+# SIGTERM: status 4 after a checkpoint, then resumed to the end. The run is asked for 100 times the end, so
+# that it cannot end before the signal reaches it however loaded the machine; the resume goes to the end.
+"$exe" run "$case_file" -o "$work/term" --threads 1 --end-time 25 "${sets[@]}" > /dev/null 2> "$work/term.err" &
 pid=$!
 until grep -q "checkpoint at" "$work/term/log.txt" 2> /dev/null || ! kill -0 $pid 2> /dev/null; do sleep 0.02; done
 kill -TERM $pid
@@ -39,8 +38,6 @@ if [ $rc -eq 4 ]; then
   expect 0 "results in" -- "$exe" resume "$work/term" --threads 1 --end-time $end
   grep -q "resumed from" "$work/term/log.txt" || { echo "FAIL: SIGTERM: the resume is not logged"; fail=1; }
   same_series "$work/term"
-elif [ $rc -eq 0 ]; then
-  echo "note: the run ended before SIGTERM reached it (a loaded machine?)"
 else
   echo "FAIL: SIGTERM: status $rc, expected 4"; cat "$work/term.err"; fail=1
 fi
@@ -136,28 +133,4 @@ expect 1 "cannot write .*series/diagnostics.csv: File too large" -- bash -c 'tra
 tail -1 "$work/err" | grep -q "^wavesph: error: " || { echo "FAIL: series error: not the last line"; fail=1; }
 grep -q "error: cannot write .*diagnostics.csv" "$work/fsize/log.txt" || { echo "FAIL: series error not logged"; fail=1; }
 
-# A full disk.
-if unshare -rm true 2> /dev/null; then
-  mkdir -p "$work/full"
-  unshare -rm bash -c '
-    set -u
-    exe=$1 case_file=$2 m=$3; shift 3
-    mount -t tmpfs -o size=1500k tmpfs "$m" || exit 77
-    head -c 900k /dev/zero > "$m/filler"
-    "$exe" run "$case_file" -o "$m/run" --threads 1 --max-steps 400 "$@" --set checkpoint.interval=0.02 \
-      > "$m/../full.out" 2> "$m/../full.err"
-    echo "run $?" > "$m/../full.status"
-    ls "$m/run/checkpoints" > "$m/../full.before"
-    rm "$m/filler"
-    "$exe" resume "$m/run" --threads 1 --max-steps 100 >> "$m/../full.out" 2>> "$m/../full.err"
-    echo "resume $?" >> "$m/../full.status"
-  ' - "$exe" "$case_file" "$work/full" "${sets[@]}"
-  grep -q "^run 1$" "$work/full.status" || { echo "FAIL: full disk: $(head -1 "$work/full.status"), expected status 1"; fail=1; }
-  grep -qE "cannot write .*No space left on device" "$work/full.err" || { echo "FAIL: full disk: no cause"; cat "$work/full.err"; fail=1; }
-  grep -q "\.tmp" "$work/full.before" && { echo "FAIL: full disk: a temporary file left"; fail=1; }
-  grep -q "^resume 0$" "$work/full.status" || { echo "FAIL: full disk: no resume once there is room"; cat "$work/full.err"; fail=1; }
-  grep -q "skipping damaged" "$work/full.err" && { echo "FAIL: full disk: a damaged checkpoint"; fail=1; }
-else
-  echo "note: full-disk test skipped (unshare of a mount namespace not allowed here)"
-fi
 exit $fail

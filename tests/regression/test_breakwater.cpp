@@ -117,6 +117,9 @@ TEST(Breakwater, DemoCase8RunsThroughAnalyze) {
   const double f_still = 0.5 * kRho * kG * (kDepth - kBerm) * (kDepth - kBerm);
   EXPECT_GT(r.cv.f1.mean, f_still);
   EXPECT_LT(r.cv.f1.max, 1150.0);
+  // Case 8 at the reference resolution, 40 s: F1 = 262.3 ± 22.0 N/m (notes/long_run_case08.md). The demo's
+  // first two waves at 12.5 mm in the short flume measure 229 N/m: within 20 % of it.
+  EXPECT_NEAR(r.cv.f1.mean, 262.3, 0.2 * 262.3);
   EXPECT_TRUE(std::isfinite(r.cv.f1.std));
   ASSERT_TRUE(r.formulas);
   EXPECT_GT(r.formulas->goda_F, f_still);

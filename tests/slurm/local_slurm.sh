@@ -83,6 +83,8 @@ SlurmdPort=16818
 SlurmUser=root
 AuthType=auth/munge
 CredType=cred/munge
+# A requeued job waits cred_expire before it runs again (120 s by default); 10 s keeps the tests short.
+AuthInfo=cred_expire=10
 MpiDefault=none
 ProctrackType=proctrack/pgid
 TaskPlugin=task/none

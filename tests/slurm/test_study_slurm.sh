@@ -4,11 +4,11 @@
 # the stop signal 20 s before it. slurmctld checks the time limits every 30 s and sends the signal at the
 # first check within signal-time + 30 s of the limit (sbatch(1): "up to 60 seconds earlier"), so each run of
 # a task is told to stop 10–40 s after it starts; each case needs about 50 s of compute, so each task is
-# stopped at least once, checkpoints, requeues itself and resumes (Slurm holds a requeued job for about
-# 2 minutes). Checked: every task was stopped, requeued and resumed; the series of every case equal, byte
-# for byte, those of an uninterrupted run of the same case; the analysis job ran after the last task and
-# wrote the sweep report; --status says so; --dry-run prints scripts that sbatch --test-only accepts and
-# submits nothing; bad Slurm arguments are refused.
+# stopped at least once, checkpoints, requeues itself and resumes (held 10 s before it runs again: the
+# cluster's cred_expire). Checked: every task was stopped, requeued and resumed; the series of every case
+# equal, byte for byte, those of an uninterrupted run of the same case; the analysis job ran after the last
+# task and wrote the sweep report; --status says so; --dry-run prints scripts that sbatch --test-only
+# accepts and submits nothing; bad Slurm arguments are refused.
 # Exit status 77 (reported by ctest as skipped, with the reason) where Slurm cannot run on this machine.
 # Usage: test_study_slurm.sh WAVESPH SOURCE_DIR WORK_DIR
 set -u
@@ -59,11 +59,16 @@ expect 0 "3 cases submitted as job array" -- "${study[@]}" "${slurm[@]}"
 array=$(awk '$1 == "array" { print $2 }' "$work/study/slurm/jobs")
 analysis=$(awk '$1 == "analysis" { print $2 }' "$work/study/slurm/jobs")
 expect 2 "the study's jobs \($array\) are in the queue still" -- "${study[@]}" "${slurm[@]}"
+for _ in $(seq 120); do  # the status while a task runs
+  [[ -n $(squeue -h -j "$array" -t RUNNING -o %i 2>/dev/null) ]] && break
+  sleep 0.5
+done
+sleep 2
+"$script" "$work/study" --status > "$work/status_while.out" 2>&1
 for c in "${cases[@]}"; do
   "$exe" run "$src/cases/breakwater/case$c.toml" -o "$work/straight/case$c" --threads 1 --end-time "$end" \
     --set "resolution.dx=$dx" > "$work/straight_$c.out" 2>&1 || { echo "FAIL: the straight run of case $c"; fail=1; }
 done
-"$script" "$work/study" --status > "$work/status_while.out" 2>&1
 for _ in $(seq 900); do
   [[ -z $(squeue -h -j "$array,$analysis" -o %i 2>/dev/null) ]] && break
   sleep 1
@@ -85,7 +90,7 @@ for i in "${!cases[@]}"; do
     cmp -s "$f" "$dir/series/${f##*/}" ||
       { echo "FAIL: case $c: series/${f##*/} differs from the uninterrupted run's"; fail=1; }
   done
-  [[ $(stat -c %Y "$dir/study_done" 2>/dev/null || echo 9e9) -le $(stat -c %Y "$work/study/slurm/analyze.out" 2>/dev/null || echo 0) ]] ||
+  [[ $(stat -c %Y "$dir/study_done" 2>/dev/null || echo 99999999999) -le $(stat -c %Y "$work/study/slurm/analyze.out" 2>/dev/null || echo 0) ]] ||
     { echo "FAIL: the analysis did not run after case $c ended"; fail=1; }
 done
 grep -q "^analysis started" "$work/study/slurm/analyze.out" 2>/dev/null &&
@@ -97,7 +102,7 @@ grep -qE "^(08|10|13) .*done .*ended, run [2-9] times" "$work/out" ||
   { echo "FAIL: --status does not show the tasks ended after two runs or more"; fail=1; }
 [[ $(grep -cE "^(08|10|13) +$end / $end s +done" "$work/out") -eq 3 ]] ||
   { echo "FAIL: --status does not show the three cases done"; fail=1; }
-grep -qE "^(08|10|13) .*(RUNNING|PENDING|stopped after a checkpoint|running)" "$work/status_while.out" ||
-  { echo "FAIL: --status while the study ran shows no case running or pending"; cat "$work/status_while.out"; fail=1; }
+grep -qE "^(08|10|13) .*running .*RUNNING" "$work/status_while.out" ||
+  { echo "FAIL: --status while a task ran shows no case running"; cat "$work/status_while.out"; fail=1; }
 ((fail)) && { echo "--- the study's status"; cat "$work/out"; tail -n 5 "$cluster/slurmctld.log"; }
 exit $fail
