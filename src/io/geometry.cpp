@@ -384,7 +384,8 @@ Scene build_scene(const Case& c) {
     for (std::size_t k = 0; k < walls[iw].points.size(); ++k) {
       const Point& a = walls[iw].points[k];
       const Point& b = c.walls[iw].points[k];
-      sc.lattice_shift = std::max(sc.lattice_shift, std::hypot(a[0] - b[0], a[1] - b[1]));
+      const double moved = std::hypot(a[0] - b[0], a[1] - b[1]);
+      if (moved > 1e-6 * dx) sc.lattice_shift = std::max(sc.lattice_shift, moved);  // not a rounding
     }
   }
 
