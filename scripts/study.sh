@@ -20,7 +20,7 @@
 #
 # On a Slurm cluster (--slurm) the cases run side by side, one task of a job array each (--cpus processors
 # per task, --time per run of a task), and the analysis as a job that waits for them all. A task stopped at
-# its time limit checkpoints (Slurm's SIGTERM --signal-time s before the limit) and requeues itself; it goes
+# its time limit checkpoints (Slurm's SIGUSR1 --signal-time s before the limit) and requeues itself; it goes
 # on from that checkpoint until its case reaches the end. --dry-run prints the job scripts instead.
 # scripts/study_slurm.sh says more.
 #
@@ -46,7 +46,7 @@
 # WAVESPH=path/to/wavesph uses that binary instead of building build/release/wavesph.
 # Exit status: 2 for bad arguments or a study already running in OUT; that of the first case that did not
 # finish (4: stopped after a checkpoint, call again to go on); else that of `wavesph analyze`; with --slurm,
-# 0 once the jobs are submitted; with --status, 0.
+# 0 once the jobs are submitted; with --status, 0 (2 where OUT holds no study).
 set -uo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 usage() { sed -n '2,/^set -uo/p' "$0" | sed '$d; s/^# \{0,1\}//'; }
@@ -140,7 +140,7 @@ if [[ -n ${WAVESPH:-} ]]; then
   exe=$(command -v -- "$WAVESPH") && exe=$(realpath -- "$exe") || bad "WAVESPH=$WAVESPH: no such program"
 else
   exe=$repo/build/release/wavesph
-  ((slurm_dry_run)) || "$repo/scripts/build.sh" release wavesph >/dev/null || exit 1
+  ((slurm_dry_run)) || [[ $mode == slurm && -x $out/slurm/wavesph ]] || "$repo/scripts/build.sh" release wavesph >/dev/null || exit 1
 fi
 cd "$repo"
 if [[ $mode == slurm ]]; then
@@ -170,7 +170,7 @@ for n in $cases; do
   dir=$out/case$nn
   dirs+=("$dir")
   stop_if_asked
-  exec 8>"$out/.case$nn.lock" && flock -n 8 || bad "case $nn runs already (another task of the study?)"
+  exec 8>"$out/.case$nn.lock" && flock -w 10 8 || bad "case $nn runs already (another task of the study?)"
   goal=$(end_of "$dir" 2>/dev/null)
   if [[ -f $dir/study_done && -n $goal ]] &&
      awk -v a="$(cat "$dir/study_done")" -v b="$goal" 'BEGIN { exit !(a != "" && a + 1e-9 >= b + 0) }'; then

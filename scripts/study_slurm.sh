@@ -2,10 +2,12 @@
 # an analysis job that depends on it (sbatch(1): --array, --signal, --requeue, --dependency).
 #
 # Each array task runs `study.sh OUT --task --cases NN`: its case, or the resumption of its newest checkpoint.
-# Slurm sends SIGTERM to the batch script --signal-time seconds before the task's time limit (B:TERM@S); the
-# script passes it to the case, which checkpoints and stops (status 4), and the task requeues itself
-# (`scontrol requeue`), to go on from that checkpoint when it runs again, until the case reaches its end. A
-# task requeued by Slurm itself (node failure, preemption with --requeue) goes on the same way. The analysis
+# Slurm sends SIGUSR1 to the batch script --signal-time seconds before the task's time limit (B:USR1@S; B:
+# since the case runs in the batch script, not as a job step); the script passes it on as SIGTERM to the
+# case, which checkpoints and stops (status 4), and the task requeues itself (`scontrol requeue`), to go on
+# from that checkpoint when it runs again, until the case reaches its end. A SIGTERM (scancel, a preemption)
+# is passed on once and ends the task: the case stops after a checkpoint, and a task requeued by Slurm
+# itself (node failure, preemption with --requeue) goes on from there the same way. The analysis
 # job (`study.sh OUT`: every case done already, then `wavesph analyze` and the sweep report) runs once every
 # task has ended with status 0 (afterok), and is cancelled if one fails (--kill-on-invalid-dep).
 #
@@ -55,24 +57,27 @@ write_cases_job() {
 #SBATCH --array=0-$(( ${#nns[@]} - 1 ))
 #SBATCH --cpus-per-task=$slurm_cpus
 #SBATCH --time=$slurm_time
-#SBATCH --signal=B:TERM@$slurm_signal
+#SBATCH --signal=B:USR1@$slurm_signal
 #SBATCH --requeue
 #SBATCH --open-mode=append
 #SBATCH --output=$out/slurm/task_%a.out
 ${common}# The cases of the wavesph study in $out, one per array task (written by scripts/study.sh --slurm).
-# A task runs its case or resumes it from its newest checkpoint. Slurm sends SIGTERM to this script
-# $slurm_signal s before the time limit: the case checkpoints and stops, and the task requeues itself.
+# A task runs its case or resumes it from its newest checkpoint. Slurm sends SIGUSR1 to this script
+# $slurm_signal s before the time limit: the case checkpoints and stops, and the task requeues itself. A
+# SIGTERM (scancel) stops the case after a checkpoint and ends the task.
 cases=(${nns[*]})
 case=\${cases[\$SLURM_ARRAY_TASK_ID]}
 echo "task \$SLURM_ARRAY_TASK_ID: case \$case started \$(date -Is) on \$(hostname), restart \${SLURM_RESTART_COUNT:-0}"
 export WAVESPH=$(quoted "$out/slurm/wavesph")
 $(quoted "$repo/scripts/study.sh" "$out") --task --cases "\$case" --threads "\${SLURM_CPUS_PER_TASK:-1}" $(quoted "${end[@]}" "${sets[@]}") &
-child=\$! stopped=0
-trap 'stopped=1; kill -TERM "\$child" 2>/dev/null' TERM
+child=\$! limit=0 passed=0
+pass_on() { ((passed)) || kill -TERM "\$child" 2>/dev/null; passed=1; }  # once: a second would stop it at once
+trap 'limit=1; pass_on' USR1
+trap 'limit=0; pass_on' TERM
 while wait "\$child"; status=\$?; ((status > 128)) && kill -0 "\$child" 2>/dev/null; do :; done
-# 4: stopped after a checkpoint; any other failure after the stop was asked: stopped before the case began
-if [[ \$status -eq 4 ]] || ((stopped && status != 0)); then
-  echo "task \$SLURM_ARRAY_TASK_ID: case \$case stopped after a checkpoint \$(date -Is); requeued"
+# At the time limit, 4: stopped after a checkpoint; another failure: stopped before the case began.
+if ((limit && status != 0)); then
+  echo "task \$SLURM_ARRAY_TASK_ID: case \$case stopped at the time limit \$(date -Is); requeued"
   scontrol requeue "\${SLURM_ARRAY_JOB_ID}_\${SLURM_ARRAY_TASK_ID}" && exit 0
   echo "task \$SLURM_ARRAY_TASK_ID: scontrol requeue failed: submit the study again to go on" >&2
 fi
@@ -125,7 +130,11 @@ slurm_submit() {
       bad "--slurm: the study's jobs ($array) are in the queue still; scancel them first, or see --status"
   fi
   mkdir -p "$dir" || exit 1
-  cp -- "$exe" "$dir/wavesph.new" && mv -- "$dir/wavesph.new" "$dir/wavesph" || bad "cannot copy $exe to $dir"
+  if [[ -x $dir/wavesph ]]; then  # the cases' checkpoints resume only with the binary that wrote them
+    echo "study: the study's own binary $dir/wavesph again (remove it to run a new build)"
+  else
+    cp -- "$exe" "$dir/wavesph.new" && mv -- "$dir/wavesph.new" "$dir/wavesph" || bad "cannot copy $exe to $dir"
+  fi
   write_cases_job "${nns[@]}" > "$dir/cases.sbatch"
   write_analysis_job "${nns[@]}" > "$dir/analyze.sbatch"
   local array analysis

@@ -7,8 +7,8 @@ status_cases() {
   if [[ -f $out/slurm/cases.sbatch ]]; then
     sed -n 's/^cases=(\(.*\))$/\1/p' "$out/slurm/cases.sbatch"
   else
-    local d
-    for d in "$out"/case[0-9][0-9]; do [[ -d $d ]] && echo "${d##*/case}"; done
+    local d  # compgen: study.sh turns globbing off
+    for d in $(compgen -G "$out/case[0-9][0-9]"); do [[ -d $d ]] && echo "${d##*/case}"; done
   fi
 }
 

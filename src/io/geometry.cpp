@@ -457,7 +457,7 @@ Scene build_scene(const Case& c) {
              wall_mass, c.sph.rho0);
     if (w.type != kRepulsiveWallType) {
       add_dummy_layers(sc.particles, first, w, wall_corners(walls, iw), dummy_layers(w, dx, c.sph.h), dx, c.sph.rho0,
-                       w.points[0][0] - c.walls[iw].points[0][0], dummy_points);
+                       paddle ? w.points[0][0] - c.walls[iw].points[0][0] : 0.0, dummy_points);
       continue;
     }
     using F = WallSpec::DepthFactor;
@@ -482,9 +482,16 @@ Scene build_scene(const Case& c) {
   if (c.breakwater) {
     const BreakwaterSpec& b = *c.breakwater;
     sc.grid.x_sink = b.back_x();
-    sc.caisson = CaissonFace{b.face_x, b.berm_z(), b.crest_z, 0.5 * dx, b.l_int, b.d_int, b.dy};
+    // The face's foot where its wall particles stand (a dummy caisson's, moved onto the lattice).
+    Point foot{b.face_x, b.berm_z()};
+    for (std::size_t iw = 0; iw < walls.size(); ++iw) {
+      for (std::size_t k = 0; c.walls[iw].name == "caisson" && k < walls[iw].points.size(); ++k) {
+        if (c.walls[iw].points[k] == Point{b.face_x, b.berm_z()}) foot = walls[iw].points[k];
+      }
+    }
+    sc.caisson = CaissonFace{foot[0], foot[1], b.crest_z, 0.5 * dx, b.l_int, b.d_int, b.dy};
     for (const BreakwaterSpec::Volumes& v : b.variants) {
-      sc.caisson_variants.push_back({b.face_x, b.berm_z(), b.crest_z, 0.5 * dx, v.l_int, v.d_int, v.dy});
+      sc.caisson_variants.push_back({foot[0], foot[1], b.crest_z, 0.5 * dx, v.l_int, v.d_int, v.dy});
     }
     // The caisson stands on the berm: its base is as deep as the berm (h′ = d).
     const double over_berm = z_swl - b.berm_z();

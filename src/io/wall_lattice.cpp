@@ -4,6 +4,9 @@
 #include <map>
 #include <optional>
 
+#include <fmt/format.h>
+
+#include "core/error.hpp"
 #include "physics/wall_set.hpp"
 
 namespace wavesph {
@@ -51,6 +54,12 @@ std::vector<WallSpec> dummy_walls_on_lattice(const std::vector<WallSpec>& walls,
       const auto it = shifts.find(p);
       if (it == shifts.end()) continue;
       p = {p[0] + it->second.dx.value_or(0.0), p[1] + it->second.dz.value_or(0.0)};
+    }
+    for (std::size_t k = 0; k + 1 < w.points.size(); ++k) {
+      if (std::hypot(w.points[k + 1][0] - w.points[k][0], w.points[k + 1][1] - w.points[k][1]) > tol) continue;
+      throw InputError(fmt::format("{}: geometry.wall '{}': its segment {} is shorter than dx/2 across, and on the "
+                                   "fluid's lattice (dummy walls, io/wall_lattice.hpp) it shrinks to nothing at dx = "
+                                   "{} m: a smaller dx, or a repulsive wall", w.where, w.name, k + 1, dx));
     }
   }
   return out;

@@ -7,7 +7,9 @@
 // it stays at rest (notes/flume_decay.md §13). So each horizontal or vertical segment of a dummy wall moves
 // to the lattice line nearest to it (at a tie, away from the fluid): at most dx/2, to exactly dx from the
 // fluid's first row. Sloping segments stay where they are; a vertex moves with the axis-aligned segments
-// that meet at it, in any dummy wall, so that walls that meet still meet. Repulsive walls do not move.
+// that meet at it, in any dummy wall, so that dummy walls that meet at a vertex still meet. Repulsive walls do
+// not move: where one meets a dummy wall, or where a vertex lies inside another wall's segment, the two may
+// part by up to dx/2 (not so in the shipped cases). A segment that shrinks to nothing is refused.
 #pragma once
 
 #include <vector>

@@ -27,7 +27,7 @@ one_line
 
 # SIGTERM: status 4 after a checkpoint, then resumed to the end. The run is asked for 100 times the end, so
 # that it cannot end before the signal reaches it however loaded the machine; the resume goes to the end.
-"$exe" run "$case_file" -o "$work/term" --threads 1 --end-time 25 "${sets[@]}" > /dev/null 2> "$work/term.err" &
+"$exe" run "$case_file" -o "$work/term" --threads 1 --end-time "$(awk -v t=$end 'BEGIN { print 100 * t }')" "${sets[@]}" > /dev/null 2> "$work/term.err" &
 pid=$!
 until grep -q "checkpoint at" "$work/term/log.txt" 2> /dev/null || ! kill -0 $pid 2> /dev/null; do sleep 0.02; done
 kill -TERM $pid

@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "core/error.hpp"
 #include "core/particles.hpp"
 #include "io/case_file.hpp"
 #include "io/geometry.hpp"
@@ -27,7 +28,7 @@ TEST(WallLattice, NearestLineAndAtATieTheOneAwayFromTheFluid) {
   EXPECT_NEAR(nearest_lattice_line(0.181, +1, 0.008), 0.184, 1e-12);
   EXPECT_NEAR(nearest_lattice_line(0.181, -1, 0.008), 0.184, 1e-12);
   EXPECT_NEAR(nearest_lattice_line(0.0, +1, 0.008), 0.0, 1e-12);
-  EXPECT_NEAR(nearest_lattice_line(-0.3, -1, 0.008), -0.296, 1e-12);  // -37.5 dx: a tie, away from x > -0.3
+  EXPECT_NEAR(nearest_lattice_line(-0.3, -1, 0.008), -0.296, 1e-12);  // -37.5 dx: a tie, away from x < -0.3
 }
 
 // Two dummy walls meeting where one turns from the bed (horizontal) up a slope and the other rises
@@ -51,6 +52,18 @@ TEST(WallLattice, SharedVerticesMoveAlikeAndRepulsiveWallsStay) {
   EXPECT_EQ(out[0].points[2], out[1].points[0]);   // the slope's top follows the face, alike in both walls
   EXPECT_EQ(out[0].points[2][1], 0.2);
   EXPECT_EQ(out[2].points, stays.points);
+}
+
+// A step of the bed shorter than dx/2 (z = 0.001 to 0.004 m at dx = 0.01 m) would shrink to nothing on the
+// lattice: refused with the wall named, not a wall with a segment of no length.
+TEST(WallLattice, ASegmentThatShrinksToNothingIsRefused) {
+  WallSpec bed;
+  bed.name = "bed";
+  bed.points = {{0.0, 0.001}, {1.0, 0.001}, {1.0, 0.004}, {2.0, 0.004}};
+  bed.type = 1;
+  EXPECT_THROW(dummy_walls_on_lattice({bed}, 0.01), InputError);
+  bed.type = kRepulsiveWallType;  // a repulsive wall stays as drawn
+  EXPECT_EQ(dummy_walls_on_lattice({bed}, 0.01)[0].points, bed.points);
 }
 
 // Case 8 with the waves preset at dx = 8 mm, where the fluid next to the caisson's face stood dx/2 from its

@@ -41,7 +41,7 @@ expect 2 "--dry-run goes with --slurm" -- "${study[@]}" --dry-run
 
 # The dry run prints both job scripts and submits nothing; Slurm accepts them as written.
 expect 0 "#SBATCH --array=0-2" -- "${study[@]}" "${slurm[@]}" --dry-run
-for line in "#SBATCH --cpus-per-task=1" "#SBATCH --time=1" "#SBATCH --signal=B:TERM@20" "#SBATCH --requeue" \
+for line in "#SBATCH --cpus-per-task=1" "#SBATCH --time=1" "#SBATCH --signal=B:USR1@20" "#SBATCH --requeue" \
             "--dependency=afterok:<the array's job id>"; do
   grep -qF -- "$line" "$work/out" || { echo "FAIL: the dry run does not print '$line'"; fail=1; }
 done
@@ -80,7 +80,7 @@ for i in "${!cases[@]}"; do
   c=${cases[$i]} task=$work/study/slurm/task_$i.out dir=$work/study/case$c
   runs=$(grep -c "^task $i: case $c started" "$task")
   ((runs >= 2)) || { echo "FAIL: task $i (case $c) ran $runs times, not stopped and requeued"; cat "$task"; fail=1; }
-  grep -q "^task $i: case $c stopped after a checkpoint .*; requeued" "$task" ||
+  grep -q "^task $i: case $c stopped at the time limit .*; requeued" "$task" ||
     { echo "FAIL: task $i (case $c) did not requeue itself"; cat "$task"; fail=1; }
   grep -q "stopped by signal 15" "$dir/log.txt" && grep -q "^resumed from" "$dir/log.txt" ||
     { echo "FAIL: case $c was not stopped by the signal and resumed"; cat "$dir/log.txt"; fail=1; }
