@@ -120,6 +120,8 @@ end_of() {
 }
 # The simulated time the run reached: the last row of its diagnostics.
 reached_of() { tail -n 1 "$1/series/diagnostics.csv" | cut -d, -f1; }
+# The id of the study's Slurm job KEY (array, analysis) from OUT/slurm/jobs; empty if none was submitted.
+study_job() { awk -v k="$1" '$1 == k { print $2 }' "$out/slurm/jobs" 2>/dev/null; }
 if [[ $mode == status ]]; then
   . "$repo/scripts/study_status.sh"
   study_status

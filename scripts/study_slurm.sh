@@ -40,17 +40,14 @@ quoted() {
   echo "${out# }"
 }
 
-# The #SBATCH lines every job of the study shares, each with its newline.
-slurm_common_options() {
-  [[ -n $slurm_partition ]] && printf '#SBATCH --partition=%s\n' "$slurm_partition"
-  [[ -n $slurm_account ]] && printf '#SBATCH --account=%s\n' "$slurm_account"
-  return 0
-}
+# The #SBATCH lines every job of the study shares, each with its newline (empty if none).
+common=""
+[[ -n $slurm_partition ]] && common+="#SBATCH --partition=$slurm_partition"$'\n'
+[[ -n $slurm_account ]] && common+="#SBATCH --account=$slurm_account"$'\n'
 
 # OUT/slurm/cases.sbatch: the job array, task i for the i-th case of the list.
 write_cases_job() {
-  local nns=("$@") common
-  common=$(slurm_common_options; echo x) common=${common%x}
+  local nns=("$@")
   cat <<EOF
 #!/bin/bash
 #SBATCH --job-name=wavesph-study
@@ -89,8 +86,7 @@ EOF
 write_analysis_job() {
   local list
   list=$(IFS=,; echo "$*")
-  local study_args=("$out" --cases "$list" "${end[@]}" "${from[@]}" "${plots[@]}") common
-  common=$(slurm_common_options; echo x) common=${common%x}
+  local study_args=("$out" --cases "$list" "${end[@]}" "${from[@]}" "${plots[@]}")
   cat <<EOF
 #!/bin/bash
 #SBATCH --job-name=wavesph-study-analyze
@@ -123,12 +119,10 @@ slurm_submit() {
     return 0
   fi
   command -v sbatch >/dev/null || bad "--slurm: no sbatch on this machine (or use --dry-run)"
-  if [[ -f $dir/jobs ]]; then
-    local array
-    array=$(awk '$1 == "array" { print $2 }' "$dir/jobs")
-    [[ -n $array && -n $(squeue -h -j "$array" -o %i 2>/dev/null) ]] &&
-      bad "--slurm: the study's jobs ($array) are in the queue still; scancel them first, or see --status"
-  fi
+  local array
+  array=$(study_job array)
+  [[ -n $array && -n $(squeue -h -j "$array" -o %i 2>/dev/null) ]] &&
+    bad "--slurm: the study's jobs ($array) are in the queue still; scancel them first, or see --status"
   mkdir -p "$dir" || exit 1
   if [[ -x $dir/wavesph ]]; then  # the cases' checkpoints resume only with the binary that wrote them
     echo "study: the study's own binary $dir/wavesph again (remove it to run a new build)"
@@ -137,7 +131,7 @@ slurm_submit() {
   fi
   write_cases_job "${nns[@]}" > "$dir/cases.sbatch"
   write_analysis_job "${nns[@]}" > "$dir/analyze.sbatch"
-  local array analysis
+  local analysis
   array=$(sbatch --parsable "$dir/cases.sbatch") || { echo "study: sbatch refused $dir/cases.sbatch" >&2; exit 1; }
   array=${array%%;*}
   analysis=$(sbatch --parsable --dependency="afterok:$array" --kill-on-invalid-dep=yes "$dir/analyze.sbatch") ||

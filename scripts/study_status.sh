@@ -23,11 +23,8 @@ slurm_state_of() {
 
 study_status() {
   [[ -d $out ]] || bad "--status: no study in $out"
-  local array="" analysis=""
-  if [[ -f $out/slurm/jobs ]]; then
-    array=$(awk '$1 == "array" { print $2 }' "$out/slurm/jobs")
-    analysis=$(awk '$1 == "analysis" { print $2 }' "$out/slurm/jobs")
-  fi
+  local array analysis
+  array=$(study_job array) analysis=$(study_job analysis)
   # The study's end: --end-time given here, else the one the job array runs to, else each case's time.end.
   if [[ ${#end[@]} -eq 0 && -f $out/slurm/cases.sbatch ]]; then
     local t

@@ -64,9 +64,9 @@ add_test(NAME cli_study COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/test_study.sh $<
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_study)
 set_tests_properties(cli_study PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 # The study on a real Slurm started on this machine (tests/slurm/local_slurm.sh): three tiny cases, each
-# stopped by its time limit, requeued and resumed (about 5 min, mostly waiting for Slurm). Status 77 where
-# no Slurm can be started: reported as skipped, with the reason. COST: started among the first, since its
-# waiting leaves the processors to the other tests.
+# stopped by its time limit, requeued and resumed (about 3.5 min, half of it waiting on Slurm's timers).
+# Status 77 where no Slurm can be started: reported as skipped, with the reason. COST: started among the
+# first, since its waiting leaves the processors to the other tests.
 add_test(NAME cli_study_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_study_slurm.sh $<TARGET_FILE:wavesph>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_study_slurm)
 set_tests_properties(cli_study_slurm PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 SKIP_RETURN_CODE 77 COST 3000

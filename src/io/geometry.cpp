@@ -482,12 +482,11 @@ Scene build_scene(const Case& c) {
   if (c.breakwater) {
     const BreakwaterSpec& b = *c.breakwater;
     sc.grid.x_sink = b.back_x();
-    // The face's foot where its wall particles stand (a dummy caisson's, moved onto the lattice).
+    // The face's foot where its wall particles stand (a dummy caisson's, moved onto the lattice): the first
+    // point of the caisson's wall (case_file.cpp draws it from the foot up the face).
     Point foot{b.face_x, b.berm_z()};
-    for (std::size_t iw = 0; iw < walls.size(); ++iw) {
-      for (std::size_t k = 0; c.walls[iw].name == "caisson" && k < walls[iw].points.size(); ++k) {
-        if (c.walls[iw].points[k] == Point{b.face_x, b.berm_z()}) foot = walls[iw].points[k];
-      }
+    for (const WallSpec& w : walls) {
+      if (w.name == "caisson") foot = w.points.front();
     }
     sc.caisson = CaissonFace{foot[0], foot[1], b.crest_z, 0.5 * dx, b.l_int, b.d_int, b.dy};
     for (const BreakwaterSpec::Volumes& v : b.variants) {

@@ -12,7 +12,7 @@
 
 #include "io/analyze_report.hpp"
 #include "io/checkpoint.hpp"
-#include "io/wall_lattice.hpp"
+#include "io/geometry.hpp"
 #include "run_helpers.hpp"
 
 namespace wavesph {
@@ -54,9 +54,10 @@ void check_still_water(const std::string& name, const std::string& preset) {
   // Means over the second half of the run: the start-up's acoustic oscillation (period ~4d/c0 ≈ 0.05 s)
   // averages out; its amplitude left at 1 s is below 1 % of the force.
   const double t_from = 0.5 * c.t_end;
-  // The berm as the walls stand: a dummy wall's horizontal segments lie on the fluid's lattice
-  // (io/wall_lattice.hpp), so with the waves preset the berm is at 23 dx = 0.18288 m, not 0.181 m.
-  const double berm = preset == "waves" ? nearest_lattice_line(kBerm, +1, kDx) : kBerm;
+  // The berm as the walls stand, the scene's face foot: a dummy wall's horizontal segments lie on the
+  // fluid's lattice (io/wall_lattice.hpp), so with the waves preset the berm is at 23 dx = 0.18288 m.
+  const double berm = build_scene(c).caisson->z_bottom;
+  EXPECT_NEAR(berm, preset == "waves" ? 23 * kDx : kBerm, 1e-12);
   const double f_hs = 0.5 * kRho * kG * (kDepth - berm) * (kDepth - berm);  // 103.1 N/m (100.5 on the lattice)
   const Csv force = read_csv(dir + "/series/caisson_force.csv");
   const double f_cv = mean_over(force, "force_cv", t_from), f_wall = mean_over(force, "force_wall", t_from);

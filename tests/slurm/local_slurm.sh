@@ -60,12 +60,13 @@ if [[ ${#missing[@]} -gt 0 ]]; then
 fi
 
 # munge: one daemon per machine, started if none answers.
-if ! munge -n </dev/null 2>/dev/null | unmunge >/dev/null 2>&1; then
+munge_answers() { munge -n </dev/null 2>/dev/null | unmunge >/dev/null 2>&1; }
+if ! munge_answers; then
   $sudo mkdir -p /run/munge && $sudo chown munge:munge /run/munge
   [[ -f /etc/munge/munge.key ]] || as_munge /usr/sbin/mungekey --create 2>"$dir.munge.log"
   as_munge /usr/sbin/munged 2>>"$dir.munge.log" || true
-  for _ in $(seq 50); do munge -n </dev/null 2>/dev/null | unmunge >/dev/null 2>&1 && break; sleep 0.1; done
-  munge -n </dev/null 2>/dev/null | unmunge >/dev/null 2>&1 || cannot "munged does not start ($dir.munge.log)"
+  for _ in $(seq 50); do munge_answers && break; sleep 0.1; done
+  munge_answers || cannot "munged does not start ($dir.munge.log)"
   mkdir -p "$dir" && cp /run/munge/munged.pid "$dir/munged.pid" 2>/dev/null
 fi
 
