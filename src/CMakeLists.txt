@@ -11,6 +11,7 @@ target_link_libraries(wavesph_core PUBLIC OpenMP::OpenMP_CXX)
 add_library(wavesph_physics
   physics/breakwater_formulas.cpp
   physics/diagnostics.cpp
+  physics/invariant_monitor.cpp
   physics/force_analysis.cpp
   physics/linear_waves.cpp
   physics/piston.cpp

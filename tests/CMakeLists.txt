@@ -24,6 +24,7 @@ add_executable(wavesph_unit_tests
   physics/test_eos.cpp
   physics/test_sps.cpp
   physics/test_shepard_filter.cpp
+  physics/test_invariant_monitor.cpp
   io/test_case_file.cpp
   io/test_geometry.cpp
   io/test_wall_lattice.cpp

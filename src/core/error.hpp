@@ -3,6 +3,9 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+
+#include "core/numerical_event.hpp"
 
 namespace wavesph {
 
@@ -11,9 +14,11 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The numerics failed (NaN, a particle through a wall): the run stops instead of running on.
+// The numerics failed (NaN, a particle through a wall): the run stops instead of running on. `event` says
+// what, where and when (core/numerical_event.hpp).
 struct NumericalFailure : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit NumericalFailure(NumericalEvent e) : std::runtime_error(e.message), event(std::move(e)) {}
+  NumericalEvent event;
 };
 
 // Writing results failed (disk full, permissions).

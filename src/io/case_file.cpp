@@ -310,6 +310,26 @@ void read_checkpoint(TomlSection sec, Case& c) {
   sec.finish();
 }
 
+// The invariant monitor's bounds (physics/invariant_monitor.hpp): each a fraction or factor of a scale.
+void read_monitor(TomlSection sec, Case& c) {
+  MonitorLimits& m = c.monitor;
+  m.density_band = sec.real("density_band", m.density_band);
+  sec.check(m.density_band > 0 && m.density_band < 1, "density_band", "must be in (0, 1) [-] (of ρ0)");
+  m.density_fraction = sec.real("density_fraction", m.density_fraction);
+  sec.check(m.density_fraction >= 0 && m.density_fraction <= 1, "density_fraction",
+            "must be in [0, 1] [-] (of the fluid particles)");
+  m.max_mach = sec.real("max_mach", m.max_mach);
+  sec.check(m.max_mach > 0 && m.max_mach <= 10, "max_mach", "must be in (0, 10] [-] (of c0)");
+  m.energy_factor = sec.real("energy_factor", m.energy_factor);
+  sec.check(m.energy_factor >= 1 && m.energy_factor <= 1e6, "energy_factor",
+            "must be in [1, 1e6] [-] (of the energy the scene can give)");
+  m.dt_floor = sec.real("dt_floor", m.dt_floor);
+  sec.check(m.dt_floor > 0 && m.dt_floor < 1, "dt_floor", "must be in (0, 1) [-] (of CFL·h/c0)");
+  m.lost_fraction = sec.real("lost_fraction", m.lost_fraction);
+  sec.check(m.lost_fraction >= 0 && m.lost_fraction <= 1, "lost_fraction", "must be in [0, 1] [-] (of the fluid)");
+  sec.finish();
+}
+
 // The wave the paddle makes at the case's depth (linear theory), refused where the particles cannot carry
 // it or where it would break at the paddle. A wave needs L ≥ 10 dx: the kernel spans 2h ≈ 3.7 dx, so a
 // shorter one is under three kernel widths long; and H > dx, or its crest and trough lie within one row
@@ -458,6 +478,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   if (root.has("breakwater")) read_breakwater(root.table("breakwater"), c);
   read_output(root.table("output"), c);
   read_checkpoint(root.table("checkpoint"), c);
+  read_monitor(root.table("monitor"), c);
   if (root.has("wavemaker")) read_wavemaker(root.table("wavemaker"), c);
   read_gauges(root.tables("gauge", false), c);
   read_time(root.table("time", true), c);

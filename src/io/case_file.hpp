@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "io/toml_section.hpp"
+#include "physics/invariant_monitor.hpp"
 #include "physics/sph_params.hpp"
 
 namespace wavesph {
@@ -116,6 +117,7 @@ struct Case {
   double snapshot_interval = 0;  // [s], 0 = none
   double series_interval = 0;    // [s]
   CheckpointSpec checkpoint;
+  MonitorLimits monitor;    // the invariant monitor's bounds ([monitor])
   toml::table resolved;     // the case with every default filled in
 
   // The still-water level: the highest top of the fluid regions [m].

@@ -38,14 +38,23 @@ std::uint64_t image_hash(std::span<const char> image) {
   return fnv1a64(image.data() + kUserBlock, image.size() - kUserBlock, fnv1a64(image.data(), kSignedBytes));
 }
 
-void sign_image(std::span<char> image, std::uint64_t format) {
-  std::memset(image.data(), 0, kUserBlock);
-  std::memcpy(image.data(), kSignature.data(), kSignature.size());
+}  // namespace
+
+void seal_checkpoint_image(std::span<char> image) {
+  if (image.size() < kUserBlock) return;
   const std::uint64_t length = image.size();
-  std::memcpy(image.data() + 32, &format, 8);
   std::memcpy(image.data() + 40, &length, 8);
   const std::uint64_t h = image_hash(image);
   std::memcpy(image.data() + kSignedBytes, &h, 8);
+}
+
+namespace {
+
+void sign_image(std::span<char> image, std::uint64_t format) {
+  std::memset(image.data(), 0, kUserBlock);
+  std::memcpy(image.data(), kSignature.data(), kSignature.size());
+  std::memcpy(image.data() + 32, &format, 8);
+  seal_checkpoint_image(image);
 }
 
 // Why `image` is not a whole checkpoint as signed, or "".

@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,10 @@ struct CheckpointIdentity {
 std::string write_checkpoint(const std::string& dir, std::uint64_t step, const Particles& s,
                              const std::string& case_text, const StateVisit& visit, int keep,
                              const CheckpointIdentity& identity = {});
+
+// Writes the length and checksum of the user block for the bytes `image` holds (an image of fewer than 512
+// bytes is left as it is): what a write does last; the fuzz harness seals mutated files with it.
+void seal_checkpoint_image(std::span<char> image);
 
 // Removes the temporary files a kill during a write left in DIR/checkpoints and DIR/snapshots.
 void remove_temporary_files(const std::string& dir);

@@ -64,6 +64,28 @@ void CsvSeries::row(const std::vector<double>& values) {
   }
   std::string line;
   for (std::size_t i = 0; i < values.size(); ++i) line += fmt::format("{}{:.17g}", i ? "," : "", values[i]);
+  write_line(line);
+}
+
+void CsvSeries::row(const std::vector<std::string>& cells) {
+  if (cells.size() != n_columns_) {
+    throw std::logic_error(fmt::format("{}: {} cells for {} columns", path_, cells.size(), n_columns_));
+  }
+  std::string line;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i) line += ',';
+    if (cells[i].find_first_of(",\"\n") == std::string::npos) {
+      line += cells[i];
+      continue;
+    }
+    line += '"';  // RFC 4180: a cell with a comma, a quote or a line break is quoted, its quotes doubled
+    for (char ch : cells[i]) line += ch == '"' ? std::string("\"\"") : std::string(1, ch == '\n' ? ' ' : ch);
+    line += '"';
+  }
+  write_line(line);
+}
+
+void CsvSeries::write_line(std::string line) {
   line += '\n';
   check(std::fputs(line.c_str(), f_) >= 0 && std::fflush(f_) == 0, "write");
 }

@@ -20,6 +20,8 @@ class CsvSeries {
 
   // One row; the values in column order, printed with 17 significant digits (round-trip exact).
   void row(const std::vector<double>& values);
+  // One row of text cells (quoted where they hold a comma or a quote; a line break becomes a space).
+  void row(const std::vector<std::string>& cells);
   const std::string& path() const { return path_; }
   // Bytes in the file [B].
   std::uint64_t size();
@@ -31,6 +33,7 @@ class CsvSeries {
 
  private:
   void check(bool ok, const char* what);
+  void write_line(std::string line);
   std::string path_;
   std::size_t n_columns_;
   std::FILE* f_ = nullptr;

@@ -89,11 +89,19 @@ int dummy_layers(const WallSpec& w, double dx, double h) {
   return 1 + static_cast<int>(std::floor((2.0 * h - 0.5 * dx) / dx + 1e-9));
 }
 
-// Refuses, before any particle is made, a dx that would make more particles than a particle id (32 bits)
-// can number or than the machine's memory holds. The count is an estimate from above: each fluid
-// region's area over dx² (a below_level region's box within the walls) and the walls' length over Δb.
-// The memory is that of the particle store alone (Particles::bytes_per_particle), the least a run needs.
-void check_particle_count(const Case& c, const Box& walls) {
+// The box of all wall points.
+Box walls_box(const Case& c) {
+  Box b;
+  for (const WallSpec& w : c.walls) {
+    for (const Point& p : w.points) b.add(p);
+  }
+  return b;
+}
+
+}  // namespace
+
+double particle_estimate(const Case& c) {
+  const Box walls = walls_box(c);
   const double dx = c.sph.dx;
   double n = 0;
   for (const FluidSpec& f : c.fluids) {
@@ -116,6 +124,17 @@ void check_particle_count(const Case& c, const Box& walls) {
            (std::hypot(w.points[k + 1][0] - w.points[k][0], w.points[k + 1][1] - w.points[k][1]) / c.wall_spacing + 1);
     }
   }
+  return n;
+}
+
+namespace {
+
+// Refuses, before any particle is made, a dx that would make more particles than a particle id (32 bits)
+// can number or than the machine's memory holds. The memory is that of the particle store alone
+// (Particles::bytes_per_particle), the least a run needs.
+void check_particle_count(const Case& c) {
+  const double dx = c.sph.dx;
+  const double n = particle_estimate(c);
   constexpr double kMaxId = std::numeric_limits<std::uint32_t>::max();
   if (n > kMaxId) {
     throw InputError(fmt::format("{}: resolution.dx: {:g} m makes about {:.3g} particles, more than the {:.0f} that "
@@ -361,11 +380,8 @@ double bed_z_at(const std::vector<WallSpec>& walls, double x, double z_top) {
 Scene build_scene(const Case& c) {
   Scene sc;
   sc.sph = c.sph;
-  Box walls_box;
-  for (const WallSpec& w : c.walls) {
-    for (const Point& p : w.points) walls_box.add(p);
-  }
-  check_particle_count(c, walls_box);
+  check_particle_count(c);
+  const Box box = walls_box(c);
   const double dx = c.sph.dx;
   const double z_bed = c.z_bed();
   const double z_swl = c.z_swl();
@@ -394,16 +410,16 @@ Scene build_scene(const Case& c) {
   const double tol = 1e-9 * dx;
   std::vector<Point> placed;
   for (const FluidSpec& f : c.fluids) {
-    if (f.shape == FluidSpec::Shape::kBelowLevel && f.level > walls_box.z_hi + tol) {
+    if (f.shape == FluidSpec::Shape::kBelowLevel && f.level > box.z_hi + tol) {
       throw InputError(fmt::format("{}: {}.level: {} m is above the top of the walls ({} m): the fluid would lie "
-                                   "outside the walls", f.where, f.path, f.level, walls_box.z_hi));
+                                   "outside the walls", f.where, f.path, f.level, box.z_hi));
     }
-    const Box b = region_box(f, walls_box);
-    if (b.x_lo < walls_box.x_lo - tol || b.x_hi > walls_box.x_hi + tol || b.z_lo < walls_box.z_lo - tol ||
-        b.z_hi > walls_box.z_hi + tol) {
+    const Box b = region_box(f, box);
+    if (b.x_lo < box.x_lo - tol || b.x_hi > box.x_hi + tol || b.z_lo < box.z_lo - tol ||
+        b.z_hi > box.z_hi + tol) {
       throw InputError(fmt::format("{}: {}: the fluid region [{}, {}] x [{}, {}] m lies outside the walls "
                                    "(they span [{}, {}] x [{}, {}] m)", f.where, f.path, b.x_lo, b.x_hi, b.z_lo,
-                                   b.z_hi, walls_box.x_lo, walls_box.x_hi, walls_box.z_lo, walls_box.z_hi));
+                                   b.z_hi, box.x_lo, box.x_hi, box.z_lo, box.z_hi));
     }
     const double top = f.top();
     const long i0 = static_cast<long>(std::floor(b.x_lo / dx)), i1 = static_cast<long>(std::ceil(b.x_hi / dx));
@@ -474,11 +490,11 @@ Scene build_scene(const Case& c) {
   }
   sc.n_wall = sc.particles.size() - sc.n_fluid;
 
-  if (c.wavemaker) sc.piston = piston_params(c, sc.sph, walls_box.x_lo);
+  if (c.wavemaker) sc.piston = piston_params(c, sc.sph, box.x_lo);
 
   const double margin = 2.0 * c.sph.h;
-  sc.grid = wcsph_grid(walls_box.x_lo - margin, walls_box.z_lo - margin, walls_box.x_hi + margin,
-                       walls_box.z_hi + c.headroom, c.sph.h);
+  sc.grid = wcsph_grid(box.x_lo - margin, box.z_lo - margin, box.x_hi + margin,
+                       box.z_hi + c.headroom, c.sph.h);
   if (c.breakwater) {
     const BreakwaterSpec& b = *c.breakwater;
     sc.grid.x_sink = b.back_x();

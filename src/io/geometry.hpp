@@ -32,6 +32,10 @@ struct Scene {
 
 Scene build_scene(const Case& c);
 
+// The particles build_scene would make, estimated from above before any is made: each fluid region's area
+// over dx² (a below_level region's box within the walls) and the walls' length over Δb, times their rows.
+double particle_estimate(const Case& c);
+
 // Signed distance of p to the walls [m]: positive on the fluid side (left of the direction of travel)
 // of the nearest wall segment.
 double signed_wall_distance(const std::vector<WallSpec>& walls, const Point& p);

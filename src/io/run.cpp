@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <numbers>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -20,6 +21,7 @@
 #include "io/hdf5_snapshot.hpp"
 #include "io/progress.hpp"
 #include "physics/diagnostics.hpp"
+#include "physics/invariant_monitor.hpp"
 #include "physics/solver_registry.hpp"
 
 #include "build_id.hpp"  // generated: WAVESPH_BUILD_ID (src/build_id.cmake)
@@ -90,16 +92,32 @@ struct Schedule {
   }
 };
 
+// The scales of the monitor's bounds. The paddle's power per metre is bounded by twice the hydrostatic
+// thrust of a water column d + H high, ρ0 g (d + H)², times twice its largest target speed πS/T (the
+// absorption adds to the target motion).
+MonitorScale monitor_scale(const Case& c, const Scene& scene) {
+  MonitorScale m{.rho0 = scene.sph.rho0, .c0 = scene.sph.c0, .dt_rest = scene.sph.cfl * scene.sph.h / scene.sph.c0,
+                 .gravity = c.gravity, .z_bed = c.z_bed()};
+  if (scene.piston) {
+    const LinearWave& w = scene.piston->wave;
+    const double column = w.depth + w.height;
+    m.paddle_power = scene.sph.rho0 * c.gravity * column * column * 2.0 * std::numbers::pi * w.stroke / w.period;
+  }
+  return m;
+}
+
 class RunObserver final : public StepObserver {
  public:
   // `resume`: the series files exist and are continued (after restore_outputs).
   RunObserver(const Case& c, const Scene& scene, Stepper& stepper, const fs::path& dir, Log& log,
               std::FILE* console, double t_end, std::optional<std::uint64_t> max_steps, bool resume)
-      : c_(c), case_text_(resolved_toml(c)), stepper_(stepper), z_swl_(scene.sph.z_swl), c0_(scene.sph.c0),
-        dt_rest_(scene.sph.cfl * scene.sph.h / scene.sph.c0), dir_(dir), log_(log),
+      : c_(c), case_text_(resolved_toml(c)), stepper_(stepper), z_swl_(scene.sph.z_swl), dir_(dir), log_(log),
         diag_((dir / "series" / "diagnostics.csv").string(),
               {"t", "step", "dt", "n_fluid", "n_wall", "mass", "e_kin", "e_pot", "rho_min", "rho_max", "n_lost",
                "x_max", "z_max", "v_max", "n_overtopped", "overtopping"}, resume),
+        events_((dir / "series" / "events.csv").string(),
+                {"t", "step", "event", "severity", "particle", "x", "z", "value", "limit", "message"}, resume),
+        monitor_(c.monitor, monitor_scale(c, scene), stepper.particles()),
         xdmf_((dir / "snapshots" / "particles.xdmf").string()), progress_(t_end, console),
         log_progress_(t_end, nullptr, 10.0),
         max_steps_(max_steps) {
@@ -136,12 +154,12 @@ class RunObserver final : public StepObserver {
     for (std::optional<CsvSeries>* o : {&gauges_, &paddle_, &force_, &pressure_, &variant_force_}) {
       if (*o) series_files_.push_back(&**o);
     }
-    series_files_.insert(series_files_.begin(), &diag_);
+    series_files_.insert(series_files_.begin(), {&diag_, &events_});
     series_bytes_.resize(series_files_.size());
   }
 
   void after_step(const Clock& clock) override {
-    check_time_step(clock);
+    for (const NumericalEvent& e : monitor_.check(stepper_.particles(), clock)) record(e);
     output(clock, false);
     const double wall = c_.checkpoint.wall_interval;
     if (checkpoints_.due(clock.t) ||
@@ -172,6 +190,7 @@ class RunObserver final : public StepObserver {
   // Everything a resumed run needs of the outputs: their schedules and counters, the snapshot index, the
   // length of every series file.
   void visit_state(StateVisitor& v) {
+    monitor_.visit_state(v);
     v.value("output/series_next", series_.next);
     v.value("output/snapshot_next", snapshots_.next);
     v.value("output/checkpoint_next", checkpoints_.next);
@@ -201,12 +220,11 @@ class RunObserver final : public StepObserver {
     }
   }
 
-  // Writes a checkpoint of the state after the step just taken (unless one is there already); a state
-  // that is not physical is a NumericalFailure instead, never a checkpoint.
+  // Writes a checkpoint of the state after the step just taken (unless one is there already); the monitor
+  // has checked that state (after_step), so a checkpoint is never of a state that is not physical.
   void checkpoint(const Clock& clock) {
     checkpoints_.advance(clock.t);
     if (clock.step == last_checkpoint_step_ && !last_checkpoint_.empty()) return;
-    check_state(compute_diagnostics(stepper_.particles(), c_.gravity), clock);
     const auto t0 = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < series_files_.size(); ++i) {
       series_files_[i]->sync();
@@ -257,53 +275,20 @@ class RunObserver final : public StepObserver {
 
   void finish() { progress_.finish(); }
 
+  // An event of the monitor or the solver: a line in the log (on the console too) and a row of events.csv.
+  void record(const NumericalEvent& e) {
+    log_.line(fmt::format("{}: {}", e.fatal ? "error" : "warning", e.message), !e.fatal);
+    const auto num = [](double v) { return fmt::format("{:.17g}", v); };
+    events_.row(std::vector<std::string>{num(e.t), std::to_string(e.step), e.name, e.fatal ? "fatal" : "warning",
+                                         std::to_string(e.particle), num(e.x), num(e.z), num(e.value), num(e.limit),
+                                         e.message});
+  }
+
  private:
   static std::string snapshot_name(std::uint64_t i) { return fmt::format("snapshot_{:06}.h5", i); }
 
-  // A blown-up run whose values stay finite, so that the solver's own checks (NaN, a particle through a
-  // wall or out of the domain) do not see it: the step the forces propose collapses, and densities go
-  // negative. At rest the step is CFL·h/c0; a thousandth of that takes speeds of a thousand times the
-  // speed of sound or accelerations of 10⁶ c0²/h, which no resolved flow has.
-  static constexpr double kCollapsedStep = 1e-3;  // [-] of CFL·h/c0
-
-  // The fluid particle of the largest `badness(i)` (NaN counts as the largest), for the failure's message.
-  template <class Badness>
-  std::size_t worst_fluid_particle(Badness badness) const {
-    const Particles& s = stepper_.particles();
-    std::size_t worst = s.size();
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
-      if (worst == s.size() || !(badness(i) <= badness(worst))) worst = i;
-    }
-    return worst < s.size() ? worst : 0;
-  }
-
-  void check_time_step(const Clock& clock) const {
-    if (!(clock.dt_next < kCollapsedStep * dt_rest_)) return;
-    const Particles& s = stepper_.particles();
-    const auto speed = [&](std::size_t i) { return std::hypot(s.vx[i], s.vz[i]); };
-    const std::size_t fastest = worst_fluid_particle(speed);
-    const double v_max = speed(fastest);
-    throw NumericalFailure(fmt::format(
-        "the time step collapsed to {:.3g} s at t = {:.6f} s (step {}), {:.2g} of CFL·h/c0 = {:.3g} s: the flow is "
-        "no longer resolved (fluid particle {} at x = {:.6g} m, z = {:.6g} m moves at {:.3g} m/s; c0 = {:.4g} m/s)",
-        clock.dt_next, clock.t, clock.step, clock.dt_next / dt_rest_, dt_rest_, s.id[fastest], s.x[fastest],
-        s.z[fastest], v_max, c0_));
-  }
-
-  void check_state(const Diagnostics& d, const Clock& clock) const {
-    if (d.n_fluid == 0 || (d.rho_min > 0 && std::isfinite(d.rho_max) && std::isfinite(d.e_kin))) return;
-    const Particles& s = stepper_.particles();
-    const std::size_t worst = worst_fluid_particle([&](std::size_t i) { return -s.rho[i]; });
-    throw NumericalFailure(fmt::format(
-        "fluid particle {} has density {:.4g} kg/m³ at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}): the state "
-        "is not physical (density range [{:.4g}, {:.4g}] kg/m³, largest speed {:.3g} m/s; c0 = {:.4g} m/s)",
-        s.id[worst], s.rho[worst], s.x[worst], s.z[worst], clock.t, clock.step, d.rho_min, d.rho_max, d.v_max, c0_));
-  }
-
   void write_series(const Clock& clock) {
     const Diagnostics d = compute_diagnostics(stepper_.particles(), c_.gravity);
-    check_state(d, clock);
     diag_.row({clock.t, static_cast<double>(clock.step), clock.dt, static_cast<double>(d.n_fluid),
                static_cast<double>(d.n_wall), d.mass, d.e_kin, d.e_pot, d.rho_min, d.rho_max,
                static_cast<double>(clock.n_lost), d.x_max, d.z_max, d.v_max, static_cast<double>(clock.n_overtopped),
@@ -348,11 +333,11 @@ class RunObserver final : public StepObserver {
   std::string case_text_;  // the resolved case, stored in checkpoints
   Stepper& stepper_;
   double z_swl_;  // still-water level: gauges report η = z_s − z_swl
-  double c0_;     // speed of sound [m/s]
-  double dt_rest_;  // the step of the fluid at rest, CFL·h/c0 [s]
   fs::path dir_;
   Log& log_;
   CsvSeries diag_;
+  CsvSeries events_;         // the monitor's and the solver's events
+  InvariantMonitor monitor_;
   std::optional<CsvSeries> gauges_, paddle_;  // only when the scene has gauges / a wavemaker
   std::optional<ControlVolumeIntegrator> integrator_;  // only with a caisson
   std::optional<CsvSeries> force_, pressure_;
@@ -436,7 +421,10 @@ RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, Log& lo
     obs.output(clock, true);
   } catch (const NumericalFailure& e) {
     obs.finish();
-    log.line(fmt::format("error: {}", e.what()), false);
+    try {
+      obs.record(e.event);
+    } catch (const std::exception&) {
+    }
     try {
       obs.write_snapshot_now(clock, "failure.h5");
       log.line(fmt::format("the state at the failure is in {}", (dir / "snapshots" / "failure.h5").string()), false);

@@ -24,7 +24,7 @@ struct Parts {
 template <class... T, class Make>
 std::unique_ptr<Stepper> by_name(TypeList<T...>, std::string_view name, std::string_view what, Make&& make) {
   std::unique_ptr<Stepper> out;
-  ((name == T::kName && (out = make(std::type_identity<T>{}), true)) || ...);
+  (void)((name == T::kName && (out = make(std::type_identity<T>{}), true)) || ...);
   if (!out) throw std::invalid_argument(fmt::format("unknown {} '{}'", what, name));
   return out;
 }

@@ -68,7 +68,7 @@ class WallSet {
   template <class Kernel, std::size_t... I>
   void add_each(const FluidSelf& a, const Pair& q, const Particles& s, const Kernel& kernel, bool track_caisson,
                 PairSums& sums, std::uint8_t type, std::index_sequence<I...>) const {
-    ((type == I && (std::get<I>(types_).add_pair(a, q, s, kernel, track_caisson, sums), true)) || ...);
+    (void)((type == I && (std::get<I>(types_).add_pair(a, q, s, kernel, track_caisson, sums), true)) || ...);
   }
 
   std::tuple<W...> types_;

@@ -107,7 +107,6 @@ class WcsphSolver final : public Stepper {
     clock.dt = dt;
     clock.dt_next = dt_next;
     ++clock.step;
-    check_finite(clock);
     // The rest of the step: the integrator, the wavemaker, the checks.
     times.integration += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
                          (times.passes() - passes_before);
@@ -151,11 +150,16 @@ class WcsphSolver final : public Stepper {
     times.sort += r.sort_seconds;
     times.lists += r.list_seconds;
     if (r.escaped >= 0) {
-      throw NumericalFailure(fmt::format(
-          "fluid particle {} escaped the domain at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}): "
-          "it went through a wall or the box [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m",
+      NumericalEvent e{.name = "escaped", .t = clock.t, .step = clock.step, .particle = r.escaped_id,
+                       .x = r.escaped_x, .z = r.escaped_z};
+      e.message = fmt::format(
+          "fluid particle {} escaped the domain at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}): it went through "
+          "a wall or the box [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m. Likely cause: a wall too thin or too soft for the "
+          "particle's speed; lower numerics.cfl, raise numerics.sound_speed_coefficient, or give the wall more "
+          "layers (geometry.wall layers)",
           r.escaped_id, r.escaped_x, r.escaped_z, clock.t, clock.step, grid_.x_lo, grid_.x_hi, grid_.z_lo,
-          grid_.z_hi));
+          grid_.z_hi);
+      throw NumericalFailure(std::move(e));
     }
     clock.n_lost += r.n_lost;
     clock.n_overtopped += r.n_sunk;
@@ -168,29 +172,23 @@ class WcsphSolver final : public Stepper {
     times.pairs += r.pair_seconds;
     if (r.leaked >= 0) {
       const std::size_t i = static_cast<std::size_t>(r.leaked);
-      throw NumericalFailure(fmt::format(
-          "fluid particle {} went through a wall at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {})",
-          s_.id[i], s_.x[i], s_.z[i], clock.t, clock.step));
+      NumericalEvent e{.name = "through_wall", .t = clock.t, .step = clock.step, .particle = s_.id[i], .x = s_.x[i],
+                       .z = s_.z[i]};
+      e.message = fmt::format(
+          "fluid particle {} went through a wall at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}). Likely cause: "
+          "the wall's repulsion (or its dummy particles' pressure) too weak for the impact; lower numerics.cfl or "
+          "raise numerics.sound_speed_coefficient",
+          s_.id[i], s_.x[i], s_.z[i], clock.t, clock.step);
+      throw NumericalFailure(std::move(e));
     }
     if (!std::isfinite(r.dt) || r.dt <= 0) {
-      throw NumericalFailure(fmt::format("time step is {} at t = {:.6f} s (step {})", r.dt, clock.t,
-                                         clock.step));
+      NumericalEvent e{.name = "time_step", .t = clock.t, .step = clock.step, .value = r.dt};
+      e.message = fmt::format("the forces propose a time step of {} s at t = {:.6f} s (step {}): a value is not "
+                              "finite; the invariant monitor's last message (log.txt) says which", r.dt, clock.t,
+                              clock.step);
+      throw NumericalFailure(std::move(e));
     }
     return r;
-  }
-
-  void check_finite(const Clock& clock) const {
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s_.size());
-    std::ptrdiff_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (!std::isfinite(s_.x[i] + s_.z[i] + s_.vx[i] + s_.vz[i] + s_.rho[i])) bad = std::min(bad, i);
-    }
-    if (bad < n) {
-      throw NumericalFailure(fmt::format(
-          "particle {} is not finite at t = {:.6f} s (step {}): x = {}, z = {}, vx = {}, vz = {}, rho = {}",
-          s_.id[bad], clock.t, clock.step, s_.x[bad], s_.z[bad], s_.vx[bad], s_.vz[bad], s_.rho[bad]));
-    }
   }
 
   Particles s_;

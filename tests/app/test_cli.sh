@@ -121,8 +121,23 @@ head -1 "$work/flume/series/gauges.csv" | grep -q "^t,G1,G2,G3,WALL$" || { echo 
 [ -e "$work/run/series/gauges.csv" ] && { echo "FAIL: a scene without gauges wrote gauges.csv"; fail=1; }
 # An earlier run is not overwritten without --overwrite.
 expect 2 "holds an earlier run" -- "$exe" run "$src/cases/dam_break.toml" -o "$work/run" --max-steps 1
-# A run that goes bad stops with status 3 and says which particle, where and when.
-expect 3 "fluid particle [0-9]+ .*(through a wall|escaped).* t = " -- "$exe" run "$src/cases/dam_break.toml" \
-  -o "$work/blow" --set numerics.cfl=1 --set fluid.sound_speed_coefficient=1 --set resolution.dx=5e-3
+# A run that goes bad stops with status 3 and says which particle, where, when, why and what to turn; the
+# event is a row of events.csv.
+expect 3 "fluid particle [0-9]+ at x = .* t = .*Likely cause: .*numerics\.cfl" -- "$exe" run \
+  "$src/cases/dam_break.toml" -o "$work/blow" --set numerics.cfl=1 --set fluid.sound_speed_coefficient=1 \
+  --set resolution.dx=5e-3
 [ -s "$work/blow/snapshots/failure.h5" ] || { echo "FAIL: no failure snapshot"; fail=1; }
+grep -qE '^[0-9.e-]+,[0-9]+,(speed|non_finite|escaped|through_wall|time_step|kinetic_energy|density),fatal,[0-9]+,' \
+  "$work/blow/series/events.csv" || { echo "FAIL: no fatal row in events.csv"; cat "$work/blow/series/events.csv"; fail=1; }
+# A fatal event keeps the last checkpoint before it resumable: the dam break with a speed bound of 0.1 c0
+# stops at t ≈ 0.25 s, after two checkpoints; resumed, it stops again at the same step with the same row.
+expect 3 "moves at .* faster than 0.1 × c0 .*monitor.max_mach" -- "$exe" run "$src/cases/dam_break.toml" \
+  -o "$work/mach" --set resolution.dx=5e-3 --set monitor.max_mach=0.1 --set checkpoint.interval=0.05 \
+  --set time.end=1
+ls "$work"/mach/checkpoints/checkpoint_*.h5 > /dev/null || { echo "FAIL: no checkpoint before the stop"; fail=1; }
+tail -1 "$work/mach/series/events.csv" > "$work/mach_event"
+expect 3 "moves at .* faster than 0.1 × c0" -- "$exe" resume "$work/mach"
+tail -1 "$work/mach/series/events.csv" | cmp -s - "$work/mach_event" &&
+  [ "$(grep -c ',fatal,' "$work/mach/series/events.csv")" = 1 ] ||
+  { echo "FAIL: the resumed run did not stop at the same event, once"; cat "$work/mach/series/events.csv"; fail=1; }
 exit $fail

@@ -1,12 +1,16 @@
 // A run that blows up never ends as if it had succeeded, even when its values stay finite and the
-// solver's own checks (NaN, a particle through a wall) do not see it: it stops with a NumericalFailure
-// and the state at the failure in snapshots/failure.h5, also when a step limit ends it first.
+// solver's own checks (a particle through a wall) do not see it: the invariant monitor stops it with a
+// NumericalFailure, a row in series/events.csv and the state at the failure in snapshots/failure.h5, also
+// when a step limit ends it first.
 #include "io/run.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "io/case_file.hpp"
@@ -33,8 +37,16 @@ TEST(Run, BlownUpRunStopsWithANumericalFailureBeforeItsStepLimit) {
     FAIL() << "the blown-up run ended normally";
   } catch (const NumericalFailure& e) {
     const std::string m = e.what();
-    EXPECT_TRUE(m.find("time step collapsed") != std::string::npos || m.find("not physical") != std::string::npos) << m;
+    const std::string& n = e.event.name;
+    EXPECT_TRUE(n == "time_step" || n == "speed" || n == "kinetic_energy" || n == "density") << n << ": " << m;
+    EXPECT_TRUE(e.event.fatal);
     EXPECT_NE(m.find("fluid particle"), std::string::npos) << m;
+    EXPECT_NE(m.find("Likely cause"), std::string::npos) << m;
+    // The event is the last row of events.csv.
+    std::ifstream in(fs::path(opt.out_dir) / "series" / "events.csv");
+    std::string line, last;
+    while (std::getline(in, line)) last = line;
+    EXPECT_NE(last.find(fmt::format(",{},{},fatal,{},", e.event.step, n, e.event.particle)), std::string::npos) << last;
   }
   EXPECT_TRUE(fs::exists(fs::path(opt.out_dir) / "snapshots" / "failure.h5"));
 }

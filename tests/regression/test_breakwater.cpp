@@ -157,7 +157,7 @@ TEST(Breakwater, DemoResumedFromItsLastButOneCheckpointGivesTheSameBits) {
   EXPECT_EQ(sum.threads, 2);
   EXPECT_NEAR(sum.clock.t, 5.5, 1e-12);
   EXPECT_NE(read_file(dir + "/log.txt").find("resumed from " + checkpoints.back()), std::string::npos);
-  expect_same_outputs(straight, dir, 5);  // diagnostics, gauges, paddle, caisson force and pressure
+  expect_same_outputs(straight, dir, 6);  // diagnostics, events, gauges, paddle, caisson force and pressure
 }
 
 }  // namespace

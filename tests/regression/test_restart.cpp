@@ -22,7 +22,7 @@ namespace {
 using namespace wavesph::testing;
 
 constexpr std::uint64_t kHalf = 150;  // N [steps]
-constexpr std::size_t kSeries = 5;    // diagnostics, gauges, paddle, caisson force and pressure
+constexpr std::size_t kSeries = 6;    // diagnostics, events, gauges, paddle, caisson force and pressure
 
 Case coarse_breakwater() {
   // dx = 0.03 m: 848 particles, a few hundred steps in a second on one thread. Checkpoints every 0.02 s
