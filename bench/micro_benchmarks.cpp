@@ -1,10 +1,11 @@
-// Micro-benchmarks of the hot parts: kernel evaluation, the cell sort, one force evaluation.
+// Micro-benchmarks of the hot parts: kernel evaluation, the cell sort, one force evaluation, the monitor.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <random>
 
 #include "core/cell_index.hpp"
+#include "physics/invariant_monitor.hpp"
 #include "physics/kernels.hpp"
 #include "physics/solver_registry.hpp"
 #include "physics/viscosity.hpp"
@@ -84,6 +85,21 @@ void BM_ForceEvaluation(benchmark::State& state) {
 BENCHMARK(BM_ForceEvaluation<LaminarSpsViscosity>)->Args({300, 1})->Args({300, 2})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ForceEvaluation<LaminarViscosity>)->Args({300, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ForceEvaluation<LaminarSpsViscosity, true>)->Args({300, 1})->Args({300, 2})->Unit(benchmark::kMillisecond);
+
+// The invariant monitor's pass after a step (physics/invariant_monitor.hpp): against one force evaluation of
+// the same block (a step makes two), its cost per step.
+void BM_InvariantMonitor(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  const Particles s = fluid_block(n);
+  InvariantMonitor m({}, {.rho0 = 1000, .c0 = 28, .dt_rest = 1e-4, .gravity = 9.81, .z_bed = 0}, s);
+  Clock c;
+  c.t = 1;
+  c.dt_next = 1e-4;
+  for (auto _ : state) benchmark::DoNotOptimize(m.check(s, c));
+  state.SetItemsProcessed(state.iterations() * s.size());
+}
+BENCHMARK(BM_InvariantMonitor)->Args({300, 1})->Args({300, 2})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace wavesph

@@ -4,7 +4,8 @@
 # Usage: scripts/fuzz.sh [SECONDS [TARGET…]]     TARGET: case_file set checkpoint series (default: all)
 # The corpus grows in build/fuzz/corpus/TARGET (seeded from the shipped cases and a short breakwater run);
 # a crash, hang, leak or sanitizer report leaves its input in build/fuzz/findings/ and makes the script
-# exit 1. Each target's executions, corpus and findings are summed up at the end (build/fuzz/summary.txt).
+# exit 1; once fixed, the input goes into tests/fuzz/regressions/ (every round starts from them). Each
+# target's time, executions, corpus and findings are summed up at the end (build/fuzz/summary.txt).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -32,9 +33,10 @@ if [ ! -f "$run/series/caisson_force.csv" ] || [ "$fz/wavesph" -nt "$run/case.to
     --set resolution.dx=0.04 --set checkpoint.interval=1 --end-time 3 > "$fz/seeds/run.log" 2>&1
 fi
 
-seed() {  # seed TARGET: the first inputs of its corpus
+seed() {  # seed TARGET: the first inputs of its corpus, with the inputs of the findings fixed so far
   local dir=$fz/corpus/$1 i
   mkdir -p "$dir"
+  find tests/fuzz/regressions -name "$1-*" -exec cp {} "$dir/" \; 2> /dev/null || true
   case $1 in
     case_file)
       find cases -name '*.toml' -exec cp {} "$dir/" \; ;;
@@ -70,16 +72,19 @@ for t in "${targets[@]}"; do
   case $t in case_file|set) extra=(-dict="$dict") ;; esac
   log=$fz/findings/$t.log
   echo "fuzz: $t for $seconds s"
+  start=$(date +%s)
+  touch "$fz/findings/.start_$t"
   set +e
   WAVESPH_FUZZ_RUN=$root/$run OMP_NUM_THREADS=1 ASAN_OPTIONS=detect_leaks=1 \
     "$fz/fuzz/fuzz_$t" "$fz/corpus/$t" "${extra[@]}" -max_total_time="$seconds" -timeout=30 -rss_limit_mb=2048 \
     -max_len=200000 -print_final_stats=1 -artifact_prefix="$fz/findings/$t-" > "$log" 2>&1
   rc=$?
   set -e
+  took=$(($(date +%s) - start))
   execs=$(grep -oE 'stat::number_of_executed_units: [0-9]+' "$log" | grep -oE '[0-9]+$' || echo 0)
   corpus=$(find "$fz/corpus/$t" -type f | wc -l)
-  findings=$(find "$fz/findings" -name "$t-*" | wc -l)
-  line="$t: $seconds s, $execs executions, corpus $corpus inputs, exit $rc, $findings finding(s)"
+  findings=$(find "$fz/findings" -name "$t-*" -newer "$fz/findings/.start_$t" | wc -l)  # this round's
+  line="$t: $took s, $execs executions, corpus $corpus inputs, exit $rc, $findings finding(s)"
   echo "$line" | tee -a "$fz/summary.txt"
   if [ "$rc" -ne 0 ] || [ "$findings" -gt 0 ]; then
     status=1

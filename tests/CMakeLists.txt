@@ -118,3 +118,9 @@ set_tests_properties(cli_checkpoint PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 add_test(NAME cli_full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/test_full_disk.sh $<TARGET_FILE:wavesph>
          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_full_disk)
 set_tests_properties(cli_full_disk PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 SKIP_RETURN_CODE 77)
+
+# The stress suite's short version (tests/stress/stress.py; scripts/stress.sh runs the full one): each run
+# ends stable or stopped by the invariant monitor with its message, never a crash, a hang or silent garbage.
+add_test(NAME stress_short COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stress/stress.py
+         $<TARGET_FILE:wavesph> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/stress --short)
+set_tests_properties(stress_short PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1 PROCESSORS 2 COST 2000 TIMEOUT 1200)

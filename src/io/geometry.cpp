@@ -415,6 +415,11 @@ Scene build_scene(const Case& c) {
                                    "outside the walls", f.where, f.path, f.level, box.z_hi));
     }
     const Box b = region_box(f, box);
+    if (!(b.x_lo < b.x_hi && b.z_lo < b.z_hi)) {
+      throw InputError(fmt::format("{}: {}: the fluid region [{}, {}] x [{}, {}] m is empty (within the walls, which "
+                                   "span [{}, {}] x [{}, {}] m)", f.where, f.path, b.x_lo, b.x_hi, b.z_lo, b.z_hi,
+                                   box.x_lo, box.x_hi, box.z_lo, box.z_hi));
+    }
     if (b.x_lo < box.x_lo - tol || b.x_hi > box.x_hi + tol || b.z_lo < box.z_lo - tol ||
         b.z_hi > box.z_hi + tol) {
       throw InputError(fmt::format("{}: {}: the fluid region [{}, {}] x [{}, {}] m lies outside the walls "

@@ -142,7 +142,7 @@ std::vector<NumericalEvent> InvariantMonitor::check(const Particles& s, const Cl
     e.message = fmt::format(
         "fluid {} moves at {:.4g} m/s, faster than {:g} × c0 = {:.4g} m/s (monitor.max_mach): the weakly "
         "compressible model no longer holds. Likely cause: an instability, or an impact the sound speed cannot "
-        "carry; lower numerics.cfl or raise numerics.sound_speed_coefficient",
+        "carry; lower numerics.cfl or raise fluid.sound_speed_coefficient",
         where(s, r.fastest, clock), r.v_max, limits_.max_mach, speed_limit);
     throw NumericalFailure(std::move(e));
   }
@@ -180,7 +180,7 @@ std::vector<NumericalEvent> InvariantMonitor::check(const Particles& s, const Cl
                  : std::string(),
         low ? "fluid torn apart (spray, a jet, a particle alone), harmless for a few particles; for many, lower "
               "numerics.cfl or turn on numerics.density_diffusion"
-            : "compression the sound speed cannot carry (an impact); raise numerics.sound_speed_coefficient");
+            : "compression the sound speed cannot carry (an impact); raise fluid.sound_speed_coefficient");
     if (fatal) throw NumericalFailure(std::move(e));
     density_reported_ = n_out;
     warnings.push_back(std::move(e));

@@ -155,7 +155,7 @@ class WcsphSolver final : public Stepper {
       e.message = fmt::format(
           "fluid particle {} escaped the domain at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}): it went through "
           "a wall or the box [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m. Likely cause: a wall too thin or too soft for the "
-          "particle's speed; lower numerics.cfl, raise numerics.sound_speed_coefficient, or give the wall more "
+          "particle's speed; lower numerics.cfl, raise fluid.sound_speed_coefficient, or give the wall more "
           "layers (geometry.wall layers)",
           r.escaped_id, r.escaped_x, r.escaped_z, clock.t, clock.step, grid_.x_lo, grid_.x_hi, grid_.z_lo,
           grid_.z_hi);
@@ -177,7 +177,7 @@ class WcsphSolver final : public Stepper {
       e.message = fmt::format(
           "fluid particle {} went through a wall at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}). Likely cause: "
           "the wall's repulsion (or its dummy particles' pressure) too weak for the impact; lower numerics.cfl or "
-          "raise numerics.sound_speed_coefficient",
+          "raise fluid.sound_speed_coefficient",
           s_.id[i], s_.x[i], s_.z[i], clock.t, clock.step);
       throw NumericalFailure(std::move(e));
     }

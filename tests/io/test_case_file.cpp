@@ -151,6 +151,9 @@ TEST(CaseFile, FluidOutsideTheWallsIsRefused) {
                                    "shape = \"rectangle\"\nmin = [0.4, 0.0]\nmax = [0.7, 0.2]");
   expect_refused(error_of(outside), "geometry.fluid[0]", "outside the walls", 8);
   expect_refused(error_of(edit("level = 0.3", "level = 0.8")), "geometry.fluid[0].level", "above the top of the walls");
+  // A region that starts beyond the walls' end is empty (fuzzing found it: its lattice's first column,
+  // 1.4e61 m / dx, overflowed the index).
+  expect_refused(error_of(edit("level = 0.3", "level = 0.3\nx_min = 1.4e61")), "geometry.fluid[0]", "is empty", 8);
   // A rectangle inside the box but on the solid side of a sloping wall.
   const std::string slope = R"([resolution]
 dx = 0.01
