@@ -59,6 +59,36 @@ double median_interval(const std::vector<double>& t) {
 // sampling intervals (rows lost, or series_interval changed) goes into `warnings`.
 constexpr double kGapIntervals = 5;
 
+// The invariant monitor's events of the run (series/events.csv, io/run.hpp), one warning line each: the nine
+// cells before the message hold no comma, the message is the rest of the row (quoted by RFC 4180).
+void read_events(const fs::path& path, std::vector<std::string>& warnings) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // the header
+  for (std::size_t n = 2; std::getline(in, line); ++n) {
+    std::vector<std::string> cells;
+    std::size_t at = 0;
+    for (int k = 0; k < 9 && at != std::string::npos; ++k) {
+      const std::size_t comma = line.find(',', at);
+      cells.push_back(line.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+      at = comma == std::string::npos ? comma : comma + 1;
+    }
+    if (cells.size() < 9 || at == std::string::npos) {
+      warnings.push_back(fmt::format("{}:{}: not an event row", path.string(), n));
+      continue;
+    }
+    std::string message = line.substr(at);
+    if (message.size() >= 2 && message.front() == '"' && message.back() == '"') {
+      message = message.substr(1, message.size() - 2);
+      for (std::size_t q = message.find("\"\""); q != std::string::npos; q = message.find("\"\"", q + 1)) {
+        message.erase(q, 1);
+      }
+    }
+    warnings.push_back(fmt::format("{}:{}: the invariant monitor ({} {}): {}", path.string(), n, cells[3], cells[2],
+                                   message));
+  }
+}
+
 CsvTable read_series(const fs::path& path, std::vector<std::string>& warnings) {
   CsvTable csv = read_csv_table(path.string());
   const std::vector<double>& t = csv["t"];
@@ -814,6 +844,7 @@ RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
   r.section = scene.section;
   r.berm_width = scene.berm_width;
 
+  if (fs::is_regular_file(d / "series" / "events.csv")) read_events(d / "series" / "events.csv", r.warnings);
   const fs::path force = required_file(d / "series", "caisson_force.csv", "the caisson force series");
   analyze_force(r, read_series(force, r.warnings));
   r.separation_note = "no gauge series (series/gauges.csv)";  // until analyze_gauges finds one

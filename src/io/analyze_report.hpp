@@ -161,7 +161,8 @@ struct RunAnalysis {
   std::optional<std::size_t> largest_f1;     // index into f1_profiles
   std::optional<FormulaComparison> formulas;
   std::vector<VariantStats> variants;
-  std::vector<std::string> warnings;  // what the series lack (gaps), one line each, "FILE:LINE: …"
+  std::vector<std::string> warnings;  // the monitor's events and what the series lack (gaps), one line each,
+                                      // "FILE:LINE: …"
 
   // The measured height reaching the structure [m]: the incident height when the waves are separated,
   // else the zero-crossing height at the structure's gauge (NaN without gauges).

@@ -72,6 +72,16 @@ expect 0 "wavesph: warning: .*caisson_force.csv:1202: no rows from t = 11.99 s t
 grep -q "^- .*caisson_force.csv:1202: no rows from t = 11.99 s" "$work/order/report/summary.md" \
   || { echo "FAIL: the gap is not in summary.md"; fail=1; }
 
+# The invariant monitor's events (series/events.csv, a quoted message with commas and quotes) are warnings
+# on stderr and in the report.
+{ echo "t,step,event,severity,particle,x,z,value,limit,message"
+  echo '12.5,4000,density,warning,17,4.2,0.6,-0.56,-0.1,"fluid particle 17 has density 440 kg/m³, ""torn"" off"'
+} > "$work/order/series/events.csv"
+expect 0 'wavesph: warning: .*events.csv:2: the invariant monitor \(warning density\): fluid particle 17 has density 440 kg/m³, "torn" off' \
+  -- "$exe" analyze "$work/order" --no-plots
+grep -q '^- .*events.csv:2: the invariant monitor (warning density): fluid particle 17' "$work/order/report/summary.md" \
+  || { echo "FAIL: the monitor's event is not in summary.md"; fail=1; }
+
 # Without an interpreter the report is still written, with a warning.
 expect 0 "warning: plots skipped: no /nonexistent/python3" -- env WAVESPH_PYTHON=/nonexistent/python3 \
   "$exe" analyze "$work/run_0.326"
