@@ -4,8 +4,10 @@ its invariants in bounds, or stopped by the invariant monitor with its one-line 
 in series/events.csv) -- never a crash, a signal, a hang or an end that looks normal over bad data.
 
   stress.py WAVESPH SOURCE_DIR WORK_DIR --short     the CI version: every run over a few seconds
-  stress.py WAVESPH SOURCE_DIR WORK_DIR --full      still water, the impacts, case 1 for 40 s (scripts/stress.sh)
+  stress.py WAVESPH SOURCE_DIR WORK_DIR --full      still water, the impacts, case 1, overtopping for 40 s
+                                                    (scripts/stress.sh)
   stress.py WAVESPH SOURCE_DIR WORK_DIR --envelope  the numerics swept on the breakwater cases (scripts/stability.sh)
+  stress.py … MODE PATTERN                          only the runs whose name matches the regular expression
 
 A run that must be stable (the shipped numerics) fails the suite when the monitor stops it; a run at the edge of
 the numerics may end either way, and the table says which and why. Each run's worst values go into
@@ -38,9 +40,9 @@ TIMEOUT_FACTOR = 4        # a run taking longer than this × its expected wall t
 
 
 class Run:
-    def __init__(self, name, case, sets, end, expect="stable", still=False, wall_expected=120):
+    def __init__(self, name, case, sets, end, expect="stable", still=False, overtops=False, wall_expected=120):
         self.name, self.case, self.sets, self.end = name, case, sets, end
-        self.expect, self.still, self.wall_expected = expect, still, wall_expected
+        self.expect, self.still, self.overtops, self.wall_expected = expect, still, overtops, wall_expected
 
 
 def stress_runs(full):
@@ -54,8 +56,10 @@ def stress_runs(full):
         Run("case14_impact", "breakwater/case14.toml", coarse, long, wall_expected=600 if full else 60),
         Run("case01_thin_layer", "breakwater/case01.toml", ["resolution.dx=0.02"], long,
             wall_expected=2400 if full else 120),
-        Run("overtopping_every_wave", "breakwater/case13.toml", coarse + ["breakwater.caisson_crest_z=0.40"],
-            40.0 if full else 4.0, wall_expected=600 if full else 60),
+        # The crest 4 mm above still water: at dx = 2 cm water passes the caisson's back edge first at 6.2 s
+        # (notes/stability.md), so the short version runs to 7 s.
+        Run("overtopping_low_crest", "breakwater/case13.toml", ["resolution.dx=0.02", "breakwater.caisson_crest_z=0.33"],
+            40.0 if full else 7.0, overtops=True, wall_expected=2400 if full else 300),
         Run("dam_break_far_wall", "dam_break.toml", ["resolution.dx=5e-3", "time.end=2.0"], 2.0 if full else 1.0,
             wall_expected=120),
     ]
@@ -197,6 +201,8 @@ def judge(run, out, status, stderr, wall):
             problems.append("status 0 but the run did not reach its end")
         if fatal:
             problems.append("status 0 with a fatal event")
+        if run.overtops and d and d["n_overtopped"][-1] == 0:
+            problems.append("no water went over the crest: the run does not test overtopping")
         if run.still and d and run.end < STILL_SETTLED:
             row["still_v_max"] = "after 20 s only"
         elif run.still and d:
@@ -250,12 +256,14 @@ def write_tables(rows, work, mode):
 
 
 def main(argv):
-    if len(argv) != 5 or argv[4] not in ("--short", "--full", "--envelope"):
+    if len(argv) not in (5, 6) or argv[4] not in ("--short", "--full", "--envelope"):
         sys.stderr.write(__doc__)
         return 2
     binary, src, work, mode = argv[1], argv[2], argv[3], argv[4][2:]
     os.makedirs(work, exist_ok=True)
     runs = envelope_runs() if mode == "envelope" else stress_runs(mode == "full")
+    if len(argv) == 6:  # a pattern: only the runs whose name matches it
+        runs = [r for r in runs if re.search(argv[5], r.name)]
     t0 = time.time()
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
         futures = [pool.submit(execute, binary, src, work, r) for r in runs]
