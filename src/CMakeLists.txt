@@ -1,4 +1,4 @@
-# The library in three layers (core ← physics ← io) and the thin command line.
+# The library in layers (core ← physics ← io ← analysis ← report) and the thin command line.
 add_library(wavesph_core
   core/cell_index.cpp
   core/integrators.cpp
@@ -22,7 +22,6 @@ add_library(wavesph_physics
 target_link_libraries(wavesph_physics PUBLIC wavesph_core Eigen3::Eigen fmt::fmt)
 
 add_library(wavesph_io
-  io/analyze_report.cpp
   io/case_file.cpp
   io/checkpoint.cpp
   io/csv_series.cpp
@@ -32,6 +31,7 @@ add_library(wavesph_io
   io/hdf5_snapshot.cpp
   io/hdf5_util.cpp
   io/json_writer.cpp
+  io/plots.cpp
   io/progress.cpp
   io/run.cpp
   io/toml_section.cpp
@@ -48,6 +48,16 @@ add_custom_target(wavesph_build_id
   COMMENT "build id")
 add_dependencies(wavesph_io wavesph_build_id)
 
+# `wavesph analyze`: the analysis of a run directory's series (analysis/), and its reports (the run's and the
+# sweep's, in io/ beside the other writers, a layer above the analysis they write).
+add_library(wavesph_analysis analysis/run_analysis.cpp)
+target_link_libraries(wavesph_analysis PUBLIC wavesph_io fmt::fmt)
+add_library(wavesph_report
+  io/report_text.cpp
+  io/run_report.cpp
+  io/sweep_report.cpp)
+target_link_libraries(wavesph_report PUBLIC wavesph_analysis fmt::fmt)
+
 # The plotting script of `wavesph analyze`, compiled in (run on the interpreter's standard input).
 set(ANALYZE_PLOTS_FILE ${PROJECT_SOURCE_DIR}/scripts/analyze_plots.py)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${ANALYZE_PLOTS_FILE})
@@ -62,5 +72,5 @@ configure_file(app/demo_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/de
 
 add_executable(wavesph app/main.cpp)
 target_include_directories(wavesph PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(wavesph PRIVATE wavesph_io CLI11::CLI11)
+target_link_libraries(wavesph PRIVATE wavesph_report CLI11::CLI11)
 set_target_properties(wavesph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

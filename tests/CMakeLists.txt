@@ -32,9 +32,13 @@ add_executable(wavesph_unit_tests
   io/test_formulas_report.cpp
   io/test_csv_table.cpp
   io/test_json_writer.cpp
-  io/test_analyze_report.cpp
-  io/test_run.cpp)
-target_link_libraries(wavesph_unit_tests PRIVATE wavesph_io GTest::gtest_main)
+  io/test_run.cpp
+  io/test_run_report.cpp
+  io/test_sweep_report.cpp
+  analysis/test_run_analysis.cpp
+  analysis/synthetic_run.cpp)
+target_include_directories(wavesph_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # analysis/synthetic_run.hpp
+target_link_libraries(wavesph_unit_tests PRIVATE wavesph_report GTest::gtest_main)
 target_compile_definitions(wavesph_unit_tests PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            WAVESPH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/unit")
 # One OpenMP thread per test: ctest -j2 runs two side by side (more threads than cores makes OpenMP's
@@ -95,7 +99,7 @@ set_tests_properties(Flume.AbsorptionKeepsTheWaveInFrontOfTheWallSteady PROPERTI
 
 # The breakwater: each run is one test, as for the flume.
 add_executable(wavesph_breakwater_tests regression/test_breakwater.cpp regression/run_helpers.cpp)
-target_link_libraries(wavesph_breakwater_tests PRIVATE wavesph_io GTest::gtest_main)
+target_link_libraries(wavesph_breakwater_tests PRIVATE wavesph_report GTest::gtest_main)
 target_compile_definitions(wavesph_breakwater_tests PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            WAVESPH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/runs")
 foreach(t StillWaterForceAndPressureProfileAreHydrostatic StillWaterIsHydrostaticWithTheWavesPreset DemoCase8RunsThroughAnalyze

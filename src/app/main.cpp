@@ -11,14 +11,17 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "analysis/run_analysis.hpp"
 #include "app/demo_case.hpp"
 #include "core/error.hpp"
-#include "io/analyze_report.hpp"
 #include "io/case_file.hpp"
 #include "io/formulas_report.hpp"
 #include "io/geometry.hpp"
+#include "io/plots.hpp"
 #include "io/progress.hpp"
 #include "io/run.hpp"
+#include "io/run_report.hpp"
+#include "io/sweep_report.hpp"
 #include "physics/kernel_correction.hpp"
 
 namespace wavesph {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "analysis/run_analysis.hpp"
 #include "core/error.hpp"
-#include "io/analyze_report.hpp"
 
 namespace fs = std::filesystem;
 

@@ -10,9 +10,10 @@
 
 #include <fmt/format.h>
 
-#include "io/analyze_report.hpp"
+#include "analysis/run_analysis.hpp"
 #include "io/checkpoint.hpp"
 #include "io/geometry.hpp"
+#include "io/run_report.hpp"
 #include "run_helpers.hpp"
 
 namespace wavesph {

@@ -1,7 +1,7 @@
-// `wavesph analyze DIR…` (DESIGN.md §4 "Analysis the users do on every run", §6): reads a
-// run directory's series, does the per-wave force analysis (physics/force_analysis.hpp), the wave heights at
-// the gauges and the overtopping per wave, and writes the report; several run directories also give the
-// sweep report.
+// `wavesph analyze DIR…` (DESIGN.md §4 "Analysis the users do on every run", §6), the analysis: reads a run
+// directory's series and does the per-wave force analysis (physics/force_analysis.hpp), the wave heights at
+// the gauges and the overtopping per wave. The reports of the analysis: io/run_report.hpp (one run) and
+// io/sweep_report.hpp (several runs); the plots: io/plots.hpp.
 //
 // Reads (DIR = a run directory):
 //   DIR/case.toml                  the resolved case, through the case parser: H and T from [wavemaker], the
@@ -15,30 +15,13 @@
 // series not cut back to the checkpoint): they supersede the rows from that time on. Any other row that is not
 // after the one before, or whose t is not a number, is an InputError naming the file and line; a gap in a series
 // (more than 5 sampling intervals without a row) is a warning in the report and on stderr.
-//
-// Writes DIR/report/ (replacing an earlier report):
-//   summary.md, summary.json       the statistics, the heights, the overtopping, the pressure profile at
-//                                  the largest F1, the formulas block, the rule used
-//   waves.csv                      one row per whole wave of the series (nan = absent): index, t_start,
-//                                  t_end, counted (1 if t_start ≥ --from), F1, t_F1, F2, t_F2, F_max_raw,
-//                                  F1_wall, F2_wall, overtopping
-//   force.csv                      t, force_cv, force_cv_filtered[, force_wall, force_wall_filtered]: the
-//                                  raw series (in time order) beside the filtered ones
-//   pressure_F1.csv                z, then the filtered P_e at t_F1 of every counted wave (wave_<index>)
-// The sweep report (several DIRs) goes to OUT/ (default: sweep_report/ beside the first DIR):
-//   summary.md, summary.json, sweep.csv   one row per run, sorted by depth then wave height; tables of the
-//                                         force maxima against depth (runs of one H) and against wave
-//                                         height (runs of one d)
 #pragma once
 
 #include <array>
-#include <cstdio>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "io/case_file.hpp"
 #include "physics/breakwater_formulas.hpp"
@@ -46,6 +29,10 @@
 #include "physics/wave_analysis.hpp"
 
 namespace wavesph {
+
+// The filter of the force and pressure series: moving_average (physics/force_analysis.hpp) over kFilterWindow
+// samples applied kFilterPasses times (the reference's filter, DESIGN.md §4).
+inline constexpr int kFilterWindow = 10, kFilterPasses = 5;
 
 struct AnalyzeOptions {
   double t_from = 10.0;  // statistics over the waves starting at t ≥ t_from [s] (DESIGN.md §4)
@@ -174,17 +161,5 @@ struct RunAnalysis {
 // Reads and analyses one run directory. InputError (one line) for a missing directory or file, an unusable
 // series, or no wave with an F1 after t_from.
 RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt);
-
-// DIR/report/… (above).
-void write_run_report(const RunAnalysis& run);
-// OUT/… for several runs.
-void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string& out_dir);
-// The default sweep directory: sweep_report/ beside the first run directory.
-std::string default_sweep_dir(const std::string& first_run_dir);
-
-// Draws the PNG plots with scripts/analyze_plots.py (compiled in), run by $WAVESPH_PYTHON or
-// /usr/bin/python3: into DIR/report/ for every run, and into `sweep_dir` unless it is empty. Never throws:
-// returns "" or a one-line warning (no interpreter, or the script failed) for the caller to print.
-std::string draw_plots(const std::vector<std::string>& run_dirs, const std::string& sweep_dir);
 
 }  // namespace wavesph

@@ -1,28 +1,26 @@
-// `analyze` on synthetic run directories whose answers are known: a resolved flume case, a caisson force
-// with an impact (F1) and a fall-back (F2) in every wave of known, varying heights, a pressure profile that
-// integrates to it, gauges in a partially standing wave of known incident and reflected heights, and a
-// cumulative overtopping with a known volume per wave;
-// with a resumed run's repeated rows and a half-written last line. Then the report files and the sweep.
-#include "io/analyze_report.hpp"
+// `analyze_run` on synthetic run directories whose answers are known (synthetic_run.hpp): the force maxima,
+// the gauges' heights and the incident and reflected waves, the overtopping per wave, the pressure profile at
+// F1, the formulas with a breakwater; the series' rows out of order, gaps, and the one-line errors.
+#include "analysis/run_analysis.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "analysis/synthetic_run.hpp"
 #include "core/error.hpp"
 #include "io/case_file.hpp"
 #include "io/csv_series.hpp"
-#include "io/csv_table.hpp"
+#include "io/run_report.hpp"
 #include "physics/linear_waves.hpp"
 
 namespace fs = std::filesystem;
@@ -30,92 +28,7 @@ namespace fs = std::filesystem;
 namespace wavesph {
 namespace {
 
-constexpr double kT = 1.3, kDt = 0.01, kEnd = 30.0;
-constexpr double kBase = 150;            // force between the waves [N/m]
-constexpr double kZ0 = 0.181, kDy = 0.02;  // the berm and the element height [m]
-constexpr int kElements = 19;
-
-double gaussian(double t, double t0, double w) { return std::exp(-((t - t0) / w) * ((t - t0) / w)); }
-
-// The impact of wave k (0.30 s into its period) and its fall-back (0.75 s).
-double f1_amplitude(int k) { return 800 + 100 * (k % 3); }
-double f2_amplitude(int k) { return 400 + 50 * (k % 2); }
-double overtopping_of(int k) { return 1e-4 * (1 + k % 2); }  // [m²/m]
-
-double force(double t, double scale) {
-  double f = kBase;
-  for (int k = 0; k * kT < kEnd + kT; ++k) {
-    f += scale * (f1_amplitude(k) * gaussian(t, k * kT + 0.30, 0.05) + f2_amplitude(k) * gaussian(t, k * kT + 0.75, 0.12));
-  }
-  return f;
-}
-
-// The gauges see η = a_I cos(ωt − kx) + a_R cos(ωt + kx + θ): at x, a wave of height 2|a_I e^{−ikx} + a_R e^{i(kx+θ)}|.
-constexpr double kIncident = 0.05, kReflected = 0.02, kTheta = 0.4;  // [m], [m], [rad]
-double gauge_eta(double t, double x, double k) {
-  const double w = 2 * std::numbers::pi / kT;
-  return kIncident * std::cos(w * t - k * x) + kReflected * std::cos(w * t + k * x + kTheta);
-}
-double gauge_height(double x, double k) {
-  return 2 * std::abs(kIncident * std::polar(1.0, -k * x) + kReflected * std::polar(1.0, k * x + kTheta));
-}
-
-double element_z(int j) { return kZ0 + (j + 0.5) * kDy; }
-// The dynamic part of the pressure is shaped like a hat around z = 0.3 m and integrates to F − kBase.
-double shape(int j) { return std::max(0.05, 1 - std::abs(element_z(j) - 0.3) / 0.2); }
-double shape_sum() {
-  double s = 0;
-  for (int j = 0; j < kElements; ++j) s += shape(j) * kDy;
-  return s;
-}
-
-std::string test_dir(const std::string& name) {
-  const fs::path d = fs::path(WAVESPH_TEST_OUTPUT) / "analyze" / name;
-  fs::remove_all(d);
-  fs::create_directories(d / "series");
-  return d.string();
-}
-
-// A run directory of the flume case (coarse: its scene builds in no time) at depth `depth` and target
-// height `height`, with force amplitudes scaled by `scale`.
-std::string synthetic_run(const std::string& name, double depth = 0.326, double height = 0.10, double scale = 1,
-                          const std::string& case_file = "flume.toml") {
-  const std::string dir = test_dir(name);
-  const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/" + case_file,
-                           {"resolution.dx=0.05", fmt::format("geometry.fluid[0].level={}", depth),
-                            fmt::format("wavemaker.height={}", height), fmt::format("case.name={}", name)});
-  std::ofstream(dir + "/case.toml") << resolved_toml(c);
-  const double rho_g = 1000 * 9.81, k = linear_wave(height, kT, depth, 9.81).k;
-  {
-    CsvSeries f(dir + "/series/caisson_force.csv", {"t", "force_cv", "force_wall"});
-    std::vector<std::string> cols{"t"};
-    for (int j = 0; j < kElements; ++j) cols.push_back(fmt::format("p@{:.5f}", element_z(j)));
-    CsvSeries p(dir + "/series/caisson_pressure.csv", cols);
-    std::vector<std::string> gauge_cols{"t"};
-    for (const GaugeSpec& gauge : c.gauges) gauge_cols.push_back(gauge.name);
-    CsvSeries g(dir + "/series/gauges.csv", gauge_cols);
-    CsvSeries d(dir + "/series/diagnostics.csv", {"t", "step", "overtopping"});
-    const auto row = [&](double t) {
-      const double fc = force(t, scale);
-      f.row({t, fc, 0.9 * fc});
-      std::vector<double> pr{t};
-      for (int j = 0; j < kElements; ++j) {
-        pr.push_back(rho_g * std::max(0.0, depth - element_z(j)) + (fc - kBase) * shape(j) / shape_sum());
-      }
-      p.row(pr);
-      std::vector<double> eta{t};
-      for (const GaugeSpec& gauge : c.gauges) eta.push_back(gauge_eta(t, gauge.x, k));
-      g.row(eta);
-      double v = 0;  // each wave's volume goes over the crest around 0.8 s into its period
-      for (int k = 0; k * kT < kEnd + kT; ++k) v += overtopping_of(k) * 0.5 * (1 + std::tanh((t - k * kT - 0.8) / 0.03));
-      d.row({t, t / 1e-4, v});
-    };
-    for (int i = 0; i * kDt <= 20.5 + 1e-9; ++i) row(i * kDt);
-    for (int i = 2000; i * kDt <= kEnd + 1e-9; ++i) row(i * kDt);  // resumed from t = 20 s: 0.5 s written again
-  }
-  std::ofstream(dir + "/series/caisson_force.csv", std::ios::app) << "30.01,1";  // being written
-  return dir;
-}
+using namespace wavesph::testing;
 
 // The filtered force's highest sample within 0.1 s of t0.
 double filtered_peak(const RunAnalysis& r, double t0) {
@@ -126,14 +39,7 @@ double filtered_peak(const RunAnalysis& r, double t0) {
   return best;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-TEST(AnalyzeReport, ForceMaximaHeightsOvertoppingAndPressureOfASyntheticRun) {
+TEST(AnalyzeRun, ForceMaximaHeightsOvertoppingAndPressureOfASyntheticRun) {
   const std::string dir = synthetic_run("one");
   const RunAnalysis r = analyze_run(dir, {});
   // The repeated rows of the resume and the half-written line are gone.
@@ -221,7 +127,8 @@ TEST(AnalyzeReport, ForceMaximaHeightsOvertoppingAndPressureOfASyntheticRun) {
     const double p_hydro = 1000 * 9.81 * std::max(0.0, 0.326 - element_z(j));
     integral += big.p_filtered[static_cast<std::size_t>(j)] * kDy;
     hydrostatic += p_hydro * kDy;
-    EXPECT_NEAR(big.p_filtered[static_cast<std::size_t>(j)], p_hydro + (r.cv.f1.max - kBase) * shape(j) / shape_sum(), 1e-6);
+    EXPECT_NEAR(big.p_filtered[static_cast<std::size_t>(j)], p_hydro + (r.cv.f1.max - kBase) * shape(j) / shape_sum(),
+                1e-6);
   }
   EXPECT_NEAR(integral, hydrostatic + r.cv.f1.max - kBase, 1e-6);
   EXPECT_FALSE(r.formulas);  // a flume without a breakwater: nothing to compare with
@@ -229,7 +136,7 @@ TEST(AnalyzeReport, ForceMaximaHeightsOvertoppingAndPressureOfASyntheticRun) {
 
 // Gauges that do not see a steady train of incident and reflected regular waves: the separation is
 // refused, the report says why, and the height reaching the structure falls back to the structure's gauge.
-TEST(AnalyzeReport, SeparationRefusedWithoutARegularIncidentAndReflectedWave) {
+TEST(AnalyzeRun, SeparationRefusedWithoutARegularIncidentAndReflectedWave) {
   const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/flume.toml", {"resolution.dx=0.05"});
   const double w = 2 * std::numbers::pi / kT, k = linear_wave(0.10, kT, 0.326, 9.81).k;
   std::mt19937 rng(4);
@@ -282,79 +189,6 @@ TEST(AnalyzeReport, SeparationRefusedWithoutARegularIncidentAndReflectedWave) {
   EXPECT_TRUE(std::isnan(none.structure_height()));
 }
 
-TEST(AnalyzeReport, WritesTheReportFiles) {
-  const std::string dir = synthetic_run("files");
-  const RunAnalysis r = analyze_run(dir, {});
-  write_run_report(r);
-  const CsvTable waves = read_csv_table(dir + "/report/waves.csv");
-  EXPECT_EQ(waves.columns, (std::vector<std::string>{"index", "t_start", "t_end", "counted", "F1", "t_F1", "F2",
-                                                     "t_F2", "F_max_raw", "F1_wall", "F2_wall", "overtopping"}));
-  ASSERT_EQ(waves.rows(), r.waves.size());
-  EXPECT_DOUBLE_EQ(waves["F1"][3], r.waves[3].cv.f1->value);
-  EXPECT_DOUBLE_EQ(waves["t_F2"][3], r.waves[3].cv.f2->t);
-  EXPECT_DOUBLE_EQ(waves["overtopping"][3], r.waves[3].overtopping);
-  const CsvTable force = read_csv_table(dir + "/report/force.csv");
-  EXPECT_EQ(force.columns, (std::vector<std::string>{"t", "force_cv", "force_cv_filtered", "force_wall",
-                                                     "force_wall_filtered"}));
-  ASSERT_EQ(force.rows(), r.samples);
-  EXPECT_EQ(force["force_cv"][2500], r.cv_raw[2500]);  // the raw series in time order, after the resume
-  EXPECT_EQ(force["t"][2500], 25.0);
-  const CsvTable prof = read_csv_table(dir + "/report/pressure_F1.csv");
-  EXPECT_EQ(prof.rows(), static_cast<std::size_t>(kElements));
-  EXPECT_EQ(prof.columns.size(), 1 + r.f1_profiles.size());
-
-  const std::string md = slurp(dir + "/report/summary.md");
-  EXPECT_NE(md.find(fmt::format("| F1, control volume | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} |", r.cv.f1.count,
-                                r.cv.f1.mean, r.cv.f1.std, r.cv.f1.max, r.cv.f1.min)), std::string::npos) << md;
-  EXPECT_NE(md.find(fmt::format("H_I = {:.4f} m ({:.4f} and {:.4f} m over the two halves of the window), H_R = "
-                                "{:.4f} m, K_r = {:.3f}", r.incident->incident, r.incident_halves[0],
-                                r.incident_halves[1], r.incident->reflected, r.incident->coefficient)),
-            std::string::npos) << md;
-  EXPECT_NE(md.find("at G1, G2, G3, WALL (the gauges where the depth is d;"), std::string::npos) << md;
-  EXPECT_NE(md.find(fmt::format("Height reaching the structure: the incident H_I = {:.4f} m", r.incident->incident)),
-            std::string::npos) << md;
-  EXPECT_NE(md.find("Formulas and loading regime\n\nNot available"), std::string::npos);
-  const std::string json = slurp(dir + "/report/summary.json");
-  EXPECT_NE(json.find(fmt::format("\"count\": {}", r.cv.f1.count)), std::string::npos) << json;
-  EXPECT_NE(json.find(fmt::format("\"mean\": {}", r.cv.f1.mean)), std::string::npos);
-  EXPECT_NE(json.find("\"formulas\": null"), std::string::npos);
-  EXPECT_NE(json.find("\"breakwater\": null"), std::string::npos);
-  EXPECT_NE(json.find("\"separated\": true"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"method\": \"incident\""), std::string::npos);
-}
-
-TEST(AnalyzeReport, SweepTablesAgainstDepthAndHeight) {
-  std::vector<RunAnalysis> runs;
-  runs.push_back(analyze_run(synthetic_run("sweep_b", 0.326, 0.10, 1.0), {}));
-  runs.push_back(analyze_run(synthetic_run("sweep_a", 0.286, 0.10, 0.8), {}));
-  runs.push_back(analyze_run(synthetic_run("sweep_c", 0.326, 0.12, 1.3), {}));
-  const std::string out = (fs::path(WAVESPH_TEST_OUTPUT) / "analyze" / "sweep_report").string();
-  EXPECT_EQ(default_sweep_dir(runs[0].dir + "/"), out);
-  write_sweep_report(runs, out);
-  const std::string csv = slurp(out + "/sweep.csv");
-  std::istringstream lines(csv);
-  std::string header, first, second, third;
-  std::getline(lines, header);
-  std::getline(lines, first);
-  std::getline(lines, second);
-  std::getline(lines, third);
-  EXPECT_EQ(header.rfind("run,dir,depth,height,period,H_structure,H_structure_method,waves,F1_mean", 0), 0u);
-  EXPECT_NE(first.find(fmt::format(",{},incident,", runs[1].structure_height())), std::string::npos) << first;
-  EXPECT_EQ(first.rfind("sweep_a,", 0), 0u);  // by depth, then height
-  EXPECT_EQ(second.rfind("sweep_b,", 0), 0u);
-  EXPECT_EQ(third.rfind("sweep_c,", 0), 0u);
-  EXPECT_NE(first.find(fmt::format(",{},", runs[1].cv.f1.mean)), std::string::npos);
-  const std::string md = slurp(out + "/summary.md");
-  EXPECT_NE(md.find("## Against depth, H = 0.100 m"), std::string::npos) << md;
-  EXPECT_NE(md.find("## Against wave height, d = 0.326 m"), std::string::npos);
-  EXPECT_EQ(md.find("## Against depth, H = 0.120 m"), std::string::npos);  // one run only
-  EXPECT_NE(md.find(fmt::format("| 0.286 | sweep_a | {} | {:.1f} |", runs[1].cv.f1.count, runs[1].cv.f1.mean)),
-            std::string::npos);
-  EXPECT_GT(runs[2].cv.f1.mean, runs[0].cv.f1.mean);
-  const std::string json = slurp(out + "/summary.json");
-  EXPECT_NE(json.find("\"name\": \"sweep_c\""), std::string::npos);
-}
-
 std::string error_of(const std::string& dir, double t_from = 10) {
   try {
     AnalyzeOptions opt;
@@ -366,7 +200,7 @@ std::string error_of(const std::string& dir, double t_from = 10) {
   return "";
 }
 
-TEST(AnalyzeReport, OneLineErrors) {
+TEST(AnalyzeRun, OneLineErrors) {
   const std::string missing = (fs::path(WAVESPH_TEST_OUTPUT) / "analyze" / "no_such_run").string();
   EXPECT_EQ(error_of(missing), missing + ": no such run directory");
   const std::string empty = test_dir("empty");
@@ -395,7 +229,7 @@ std::vector<double> sample_times(int from, int to) {  // i·kDt for i in [from, 
 
 // Only a resumed run's rewrite (rows that start again at a time already there, to the bit) supersedes
 // rows; rows out of order otherwise, or without a time, are refused naming the line; a gap is a warning.
-TEST(AnalyzeReport, RowsOutOfOrderAreRefusedAndGapsReported) {
+TEST(AnalyzeRun, RowsOutOfOrderAreRefusedAndGapsReported) {
   const std::string dir = synthetic_run("order");
   std::vector<double> t = sample_times(0, 3000);
   std::swap(t[1500], t[1501]);  // 15.01 s before 15.00 s: line 1503 (the header is line 1) goes back
@@ -423,7 +257,7 @@ TEST(AnalyzeReport, RowsOutOfOrderAreRefusedAndGapsReported) {
   EXPECT_NE(slurp(dir + "/report/summary.json").find("\"warnings\": ["), std::string::npos);
 }
 
-TEST(AnalyzeReport, FormulasAndRegimeBesideTheMaximaWithABreakwater) {
+TEST(AnalyzeRun, FormulasAndRegimeBesideTheMaximaWithABreakwater) {
   const std::string dir = synthetic_run("breakwater", 0.326, 0.12, 1.0, "breakwater/case08.toml");
   const RunAnalysis r = analyze_run(dir, {});
   ASSERT_TRUE(r.breakwater && r.section && r.formulas);
@@ -453,7 +287,8 @@ TEST(AnalyzeReport, FormulasAndRegimeBesideTheMaximaWithABreakwater) {
   EXPECT_DOUBLE_EQ(r.formulas->takahashi_F_measured, m.takahashi.pressure.F);
   EXPECT_EQ(r.formulas->regime_measured, regime_name(m.proverbs.regime));
   EXPECT_LT(r.formulas->goda_F_measured, r.formulas->goda_F);  // a lower wave pushes less
-  EXPECT_NE(md.find(fmt::format("| Goda (1974/2000) | {:.1f} | {:.1f} |", a.goda.F, m.goda.F)), std::string::npos) << md;
+  EXPECT_NE(md.find(fmt::format("| Goda (1974/2000) | {:.1f} | {:.1f} |", a.goda.F, m.goda.F)), std::string::npos)
+      << md;
 
   // Other control volumes: the same force, and twice it, give the same and twice the statistics.
   {
@@ -468,7 +303,6 @@ TEST(AnalyzeReport, FormulasAndRegimeBesideTheMaximaWithABreakwater) {
   EXPECT_NEAR(rv.variants[1].stats.f1.mean, 2 * rv.cv.f1.mean, 1e-9 * rv.cv.f1.mean);
   EXPECT_NEAR(rv.variants[1].stats.f2.max, 2 * rv.cv.f2.max, 1e-9 * rv.cv.f2.max);
 }
-
 
 }  // namespace
 }  // namespace wavesph
