@@ -70,21 +70,32 @@ std::vector<WaveWindow> force_wave_windows(std::span<const double> t, std::span<
   const Harmonic h = fit_harmonic(t, f, omega, fit_from, t.back());
   // Troughs of the fundamental c + A cos(ωt − φ): ωt − φ = π + 2πn.
   const double t_trough = (h.phase + std::numbers::pi) / omega;
+  // The trough nearest each t_trough + n·T (n counts periods), found within a quarter period of it. A
+  // window without samples (a gap in the series) is skipped to the next window that holds one, and a wave
+  // spans two consecutive periods only: no wave across a gap, and no loop over the periods of an empty span.
   std::vector<std::size_t> bounds;
+  std::vector<double> period_of;
   for (double n = std::ceil((t.front() + quarter - t_trough) / period);; n += 1) {
     const double tn = t_trough + n * period;
     if (tn + quarter > t.back()) break;
     const auto lo = std::lower_bound(t.begin(), t.end(), tn - quarter);
     const auto hi = std::upper_bound(t.begin(), t.end(), tn + quarter);
+    if (lo == hi) {  // *lo > tn + quarter: on from the first window that reaches it
+      n = std::ceil((*lo - quarter - t_trough) / period) - 1;
+      continue;
+    }
     std::size_t best = static_cast<std::size_t>(lo - t.begin());
     for (auto it = lo; it != hi; ++it) {
       const std::size_t i = static_cast<std::size_t>(it - t.begin());
       if (std::isfinite(f[i]) && !(f[i] >= f[best])) best = i;
     }
     bounds.push_back(best);
+    period_of.push_back(n);
   }
   for (std::size_t k = 1; k < bounds.size(); ++k) {
-    if (bounds[k] > bounds[k - 1] + 1) waves.push_back({bounds[k - 1], bounds[k], t[bounds[k - 1]], t[bounds[k]]});
+    if (period_of[k] == period_of[k - 1] + 1 && bounds[k] > bounds[k - 1] + 1) {
+      waves.push_back({bounds[k - 1], bounds[k], t[bounds[k - 1]], t[bounds[k]]});
+    }
   }
   return waves;
 }

@@ -260,6 +260,29 @@ TEST(ForceAnalysis, AFlatSeriesHasWavesButNoMaxima) {
   for (const WavePeaks& p : r.peaks) EXPECT_FALSE(p.f1 || p.f2);
 }
 
+// A gap in the series (rows lost) makes no wave across it, and a last row far beyond the others (fuzzing
+// found t = 2.4e9 s after 10 s of rows: a window per period of the empty span took 2 GB) costs nothing.
+TEST(ForceAnalysis, NoWaveAcrossAGapAndNoCostForAnEmptySpan) {
+  Series s = sample([](double t) { return double_hump(t); }, 20, 0.01);
+  const Found whole = analyse(s);
+  Series gap;
+  for (std::size_t i = 0; i < s.t.size(); ++i) {
+    if (s.t[i] < 8 || s.t[i] > 12) {
+      gap.t.push_back(s.t[i]);
+      gap.f.push_back(s.f[i]);
+    }
+  }
+  const Found cut = analyse(gap);
+  for (const WaveWindow& w : cut.windows) {
+    EXPECT_TRUE(w.t_end <= 8 || w.t_start >= 12) << "a wave from " << w.t_start << " to " << w.t_end << " s";
+  }
+  EXPECT_GE(cut.windows.size(), whole.windows.size() - 4);  // only the waves in and at the gap's ends are gone
+  Series far = s;
+  far.t.push_back(2.4e9);
+  far.f.push_back(far.f.back());
+  EXPECT_EQ(force_wave_windows(far.t, far.f, kT, 2.0).size(), force_wave_windows(s.t, s.f, kT, 2.0).size());
+}
+
 TEST(ForceAnalysis, PeakStatistics) {
   const std::vector<double> v{1, 2, 3, 4};
   const PeakStats s = peak_stats(v);
