@@ -73,11 +73,15 @@ std::vector<WaveWindow> force_wave_windows(std::span<const double> t, std::span<
   // The trough nearest each t_trough + n·T (n counts periods), found within a quarter period of it. A
   // window without samples (a gap in the series) is skipped to the next window that holds one, and a wave
   // spans two consecutive periods only: no wave across a gap, and no loop over the periods of an empty span.
+  // The windows are disjoint, so each holds samples of its own; the loop ends where a period no longer
+  // moves the window (times so large that n·T + T is n·T in double precision).
   std::vector<std::size_t> bounds;
   std::vector<double> period_of;
+  double t_before = -std::numeric_limits<double>::infinity();
   for (double n = std::ceil((t.front() + quarter - t_trough) / period);; n += 1) {
     const double tn = t_trough + n * period;
-    if (tn + quarter > t.back()) break;
+    if (tn + quarter > t.back() || !(tn > t_before)) break;
+    t_before = tn;
     const auto lo = std::lower_bound(t.begin(), t.end(), tn - quarter);
     const auto hi = std::upper_bound(t.begin(), t.end(), tn + quarter);
     if (lo == hi) {  // *lo > tn + quarter: on from the first window that reaches it

@@ -260,8 +260,9 @@ TEST(ForceAnalysis, AFlatSeriesHasWavesButNoMaxima) {
   for (const WavePeaks& p : r.peaks) EXPECT_FALSE(p.f1 || p.f2);
 }
 
-// A gap in the series (rows lost) makes no wave across it, and a last row far beyond the others (fuzzing
-// found t = 2.4e9 s after 10 s of rows: a window per period of the empty span took 2 GB) costs nothing.
+// A gap in the series (rows lost) makes no wave across it, and a last row far beyond the others costs
+// nothing (fuzzing found t = 2.4e9 s after 10 s of rows: a window per period of the empty span took 2 GB;
+// then t = 1e21 s, where n·T + T rounds to n·T and the loop stood still).
 TEST(ForceAnalysis, NoWaveAcrossAGapAndNoCostForAnEmptySpan) {
   Series s = sample([](double t) { return double_hump(t); }, 20, 0.01);
   const Found whole = analyse(s);
@@ -277,10 +278,13 @@ TEST(ForceAnalysis, NoWaveAcrossAGapAndNoCostForAnEmptySpan) {
     EXPECT_TRUE(w.t_end <= 8 || w.t_start >= 12) << "a wave from " << w.t_start << " to " << w.t_end << " s";
   }
   EXPECT_GE(cut.windows.size(), whole.windows.size() - 4);  // only the waves in and at the gap's ends are gone
-  Series far = s;
-  far.t.push_back(2.4e9);
-  far.f.push_back(far.f.back());
-  EXPECT_EQ(force_wave_windows(far.t, far.f, kT, 2.0).size(), force_wave_windows(s.t, s.f, kT, 2.0).size());
+  for (double t_far : {2.4e9, 1e21}) {  // 1e21 s: a period no longer moves a time in double precision
+    Series far = s;
+    far.t.push_back(t_far);
+    far.f.push_back(far.f.back());
+    EXPECT_EQ(force_wave_windows(far.t, far.f, kT, 2.0).size(), force_wave_windows(s.t, s.f, kT, 2.0).size())
+        << t_far;
+  }
 }
 
 TEST(ForceAnalysis, PeakStatistics) {
