@@ -31,13 +31,9 @@ with h5py.File(last, "r") as f:
             continue
         h.update(k.encode())
         h.update(v.tobytes())
-events = 0
 for s in sorted(glob.glob(d + "/series/*.csv")):
-    if s.endswith("/events.csv"):  # the monitor's messages: counted, not hashed (their text is not arithmetic)
-        events = sum(1 for _ in open(s)) - 1
-        continue
     h.update(open(s, "rb").read())
-print(f"{name:24s} {h.hexdigest()[:16]}  ({os.path.basename(last)}){f', {events} monitor events' if events else ''}")
+print(f"{name:24s} {h.hexdigest()[:16]}  ({os.path.basename(last)})")
 PY
 }
 dam=(resolution.dx=4e-3)

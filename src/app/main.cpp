@@ -89,7 +89,7 @@ int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
   const Case c = read_case_arg(path, sets);
   const Scene sc = build_scene(c);
   const SphParams& p = sc.sph;
-  const double dt_cv = p.cfl * p.h / p.c0;  // sound-speed limit with the fluid at rest
+  const double dt_cv = p.rest_step();
   const double steps = c.t_end / dt_cv;
   const int evals = p.integrator == "verlet" ? 1 : 2;
   fmt::print("case            {} ({})\n", c.name, c.file);

@@ -96,7 +96,7 @@ struct Schedule {
 // thrust of a water column d + H high, ρ0 g (d + H)², times twice its largest target speed πS/T (the
 // absorption adds to the target motion).
 MonitorScale monitor_scale(const Case& c, const Scene& scene) {
-  MonitorScale m{.rho0 = scene.sph.rho0, .c0 = scene.sph.c0, .dt_rest = scene.sph.cfl * scene.sph.h / scene.sph.c0,
+  MonitorScale m{.rho0 = scene.sph.rho0, .c0 = scene.sph.c0, .dt_rest = scene.sph.rest_step(),
                  .gravity = c.gravity, .z_bed = c.z_bed()};
   if (scene.piston) {
     const LinearWave& w = scene.piston->wave;
@@ -288,7 +288,7 @@ class RunObserver final : public StepObserver {
   static std::string snapshot_name(std::uint64_t i) { return fmt::format("snapshot_{:06}.h5", i); }
 
   void write_series(const Clock& clock) {
-    const Diagnostics d = compute_diagnostics(stepper_.particles(), c_.gravity);
+    const Diagnostics& d = monitor_.diagnostics();  // of this state: after_step checked it
     diag_.row({clock.t, static_cast<double>(clock.step), clock.dt, static_cast<double>(d.n_fluid),
                static_cast<double>(d.n_wall), d.mass, d.e_kin, d.e_pot, d.rho_min, d.rho_max,
                static_cast<double>(clock.n_lost), d.x_max, d.z_max, d.v_max, static_cast<double>(clock.n_overtopped),

@@ -1,7 +1,5 @@
 #include "physics/invariant_monitor.hpp"
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -13,31 +11,7 @@ namespace wavesph {
 
 namespace {
 
-// The pass runs over this many chunks whatever the thread count, and combines them in chunk order.
-constexpr std::size_t kChunks = 64;
-
-constexpr std::size_t npos = MonitorReading::npos;
-
-// Merges b (the later chunk) into a: the first non-finite particle, the extremes (the earlier on ties).
-void merge(MonitorReading& a, const MonitorReading& b) {
-  if (a.non_finite == npos) a.non_finite = b.non_finite;
-  if (b.rho_lo_at != npos && (a.rho_lo_at == npos || b.rho_lo < a.rho_lo)) {
-    a.rho_lo = b.rho_lo;
-    a.rho_lo_at = b.rho_lo_at;
-  }
-  if (b.rho_hi_at != npos && (a.rho_hi_at == npos || b.rho_hi > a.rho_hi)) {
-    a.rho_hi = b.rho_hi;
-    a.rho_hi_at = b.rho_hi_at;
-  }
-  if (b.fastest != npos && (a.fastest == npos || b.v_max > a.v_max)) {
-    a.v_max = b.v_max;
-    a.fastest = b.fastest;
-  }
-  a.n_fluid += b.n_fluid;
-  a.n_out_of_band += b.n_out_of_band;
-  a.e_kin += b.e_kin;
-  a.e_pot += b.e_pot;
-}
+constexpr std::size_t npos = Diagnostics::npos;
 
 std::string where(const Particles& s, std::size_t i, const Clock& clock) {
   return fmt::format("particle {} at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {})", s.id[i], s.x[i], s.z[i],
@@ -58,51 +32,14 @@ NumericalEvent event_at(std::string name, bool fatal, const Particles& s, std::s
 
 }  // namespace
 
-MonitorReading scan_particles(const Particles& s, double rho0, double density_band, double gravity, double z_bed) {
-  const std::size_t n = s.size();
-  std::array<MonitorReading, kChunks> part;
-  const double lo = rho0 * (1 - density_band), hi = rho0 * (1 + density_band);
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < kChunks; ++k) {
-    MonitorReading& r = part[k];
-    double v2_max = -1;
-    for (std::size_t i = n * k / kChunks, end = n * (k + 1) / kChunks; i < end; ++i) {
-      const double vx = s.vx[i], vz = s.vz[i], rho = s.rho[i];
-      if (!std::isfinite(s.x[i] + s.z[i] + vx + vz + rho)) {
-        if (r.non_finite == npos) r.non_finite = i;
-        continue;
-      }
-      if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
-      ++r.n_fluid;
-      const double v2 = vx * vx + vz * vz;
-      r.e_kin += 0.5 * s.m[i] * v2;
-      r.e_pot += s.m[i] * gravity * (s.z[i] - z_bed);
-      r.n_out_of_band += (rho < lo) | (rho > hi);
-      if (r.rho_lo_at == npos || rho < r.rho_lo) {
-        r.rho_lo = rho;
-        r.rho_lo_at = i;
-      }
-      if (r.rho_hi_at == npos || rho > r.rho_hi) {
-        r.rho_hi = rho;
-        r.rho_hi_at = i;
-      }
-      if (v2 > v2_max) {
-        v2_max = v2;
-        r.fastest = i;
-      }
-    }
-    r.v_max = v2_max > 0 ? std::sqrt(v2_max) : 0;
-  }
-  MonitorReading all = part[0];
-  for (std::size_t k = 1; k < kChunks; ++k) merge(all, part[k]);
-  return all;
+InvariantMonitor::InvariantMonitor(const MonitorLimits& limits, const MonitorScale& scale, const Particles& initial)
+    : limits_(limits), scale_(scale), last_(scan(initial)) {
+  n_fluid0_ = static_cast<double>(last_.n_fluid);
+  energy0_ = last_.e_kin + last_.e_pot - last_.mass * scale.gravity * scale.z_bed;
 }
 
-InvariantMonitor::InvariantMonitor(const MonitorLimits& limits, const MonitorScale& scale, const Particles& initial)
-    : limits_(limits), scale_(scale) {
-  const MonitorReading r = scan_particles(initial, scale.rho0, limits.density_band, scale.gravity, scale.z_bed);
-  n_fluid0_ = static_cast<double>(r.n_fluid);
-  energy0_ = r.e_kin + r.e_pot;
+Diagnostics InvariantMonitor::scan(const Particles& s) const {
+  return compute_diagnostics(s, scale_.gravity, scale_.rho0, limits_.density_band);
 }
 
 void InvariantMonitor::visit_state(StateVisitor& v) {
@@ -113,7 +50,8 @@ void InvariantMonitor::visit_state(StateVisitor& v) {
 }
 
 std::vector<NumericalEvent> InvariantMonitor::check(const Particles& s, const Clock& clock) {
-  const MonitorReading r = scan_particles(s, scale_.rho0, limits_.density_band, scale_.gravity, scale_.z_bed);
+  last_ = scan(s);
+  const Diagnostics& r = last_;
   const double rho0 = scale_.rho0, c0 = scale_.c0;
   if (r.non_finite != npos) {
     const std::size_t i = r.non_finite;
@@ -162,11 +100,11 @@ std::vector<NumericalEvent> InvariantMonitor::check(const Particles& s, const Cl
   std::vector<NumericalEvent> warnings;
   const double n_out = static_cast<double>(r.n_out_of_band);
   const double out_limit = limits_.density_fraction * static_cast<double>(r.n_fluid);
-  const bool negative = r.rho_lo <= 0, fatal = negative || n_out > out_limit;
+  const bool negative = r.rho_min <= 0, fatal = negative || n_out > out_limit;
   if (fatal || (n_out > 0 && n_out >= 2 * density_reported_)) {
-    const bool low = rho0 - r.rho_lo >= r.rho_hi - rho0;
-    const std::size_t i = low ? r.rho_lo_at : r.rho_hi_at;
-    const double rho = low ? r.rho_lo : r.rho_hi;
+    const bool low = rho0 - r.rho_min >= r.rho_max - rho0;
+    const std::size_t i = low ? r.rho_min_at : r.rho_max_at;
+    const double rho = low ? r.rho_min : r.rho_max;
     NumericalEvent e = event_at("density", fatal, s, i, clock, rho / rho0 - 1,
                                 low ? -limits_.density_band : limits_.density_band);
     e.message = fmt::format(

@@ -12,7 +12,8 @@
 //   fluid_lost      more than lost_fraction of the fluid gone over the top of the box: a warning, again at
 //                   every doubling
 // Particles out of the domain or through a wall are the solver's own checks (escaped, through_wall).
-// The pass sums in fixed chunks in a fixed order, so its results are the same bits for any thread count.
+// The pass is the scene's diagnostics (physics/diagnostics.hpp): the same bits for any thread count, and
+// the diagnostics series writes what the monitor read.
 #pragma once
 
 #include <cstddef>
@@ -22,6 +23,7 @@
 #include "core/numerical_event.hpp"
 #include "core/particles.hpp"
 #include "core/stepper.hpp"
+#include "physics/diagnostics.hpp"
 
 namespace wavesph {
 
@@ -45,21 +47,6 @@ struct MonitorScale {
   double paddle_power = 0;  // a bound of the wavemaker's power per metre of width [W/m]; 0 without one
 };
 
-// What one pass over the particles found (the fluid's extremes with the particle where each is).
-struct MonitorReading {
-  std::size_t n_fluid = 0;
-  std::size_t non_finite = npos;            // index of the first particle with a value that is not finite
-  std::size_t rho_lo_at = npos, rho_hi_at = npos, fastest = npos;  // indices of the extremes
-  double rho_lo = 0, rho_hi = 0;            // [kg/m³]
-  double v_max = 0;                         // [m/s]
-  std::size_t n_out_of_band = 0;            // fluid particles outside the density band
-  double e_kin = 0;                         // Σ ½ m |v|² of the fluid [J/m]
-  double e_pot = 0;                         // Σ m |g| (z − z_bed) of the fluid [J/m]
-  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
-};
-
-MonitorReading scan_particles(const Particles& s, double rho0, double density_band, double gravity, double z_bed);
-
 class InvariantMonitor {
  public:
   // `initial`: the particles at t = 0, whose energy above the bed is what the scene can give.
@@ -68,13 +55,18 @@ class InvariantMonitor {
   // Checks the state after the step that ended at `clock`. Throws NumericalFailure for a fatal event;
   // returns the warnings.
   std::vector<NumericalEvent> check(const Particles& s, const Clock& clock);
+  // The diagnostics of the state last checked (or of `initial`).
+  const Diagnostics& diagnostics() const { return last_; }
 
   // The reference energy and the warnings' counters, for checkpoints.
   void visit_state(StateVisitor& v);
 
  private:
+  Diagnostics scan(const Particles& s) const;
+
   MonitorLimits limits_;
   MonitorScale scale_;
+  Diagnostics last_;
   double n_fluid0_ = 0;         // fluid particles at t = 0
   double energy0_ = 0;          // their kinetic energy and potential energy above the bed at t = 0 [J/m]
   double density_reported_ = 0;  // particles out of the band at the last density warning

@@ -47,6 +47,8 @@ struct SphParams {
   bool density_diffusion_renormalised = false;  // its "antuono" form (renormalised gradients)
 
   double eta2() const { return 0.01 * h * h; }
+  // The sound-speed step limit with the fluid at rest, CFL·h/c0 [s].
+  double rest_step() const { return cfl * h / c0; }
 };
 
 }  // namespace wavesph

@@ -156,7 +156,7 @@ TEST(DensityDiffusion, ADensityBumpSpreads) {
     return m;
   };
   const double peak0 = peak(), flank0 = flank(), m0 = bump_mass();
-  const double dt = p.cfl * p.h / p.c0;
+  const double dt = p.rest_step();
   for (int step = 0; step < 400; ++step) {
     forces.evaluate(s, ci);
     const double before = peak();

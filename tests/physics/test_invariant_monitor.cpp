@@ -187,7 +187,7 @@ TEST(InvariantMonitor, TheWarningsCountersGoIntoCheckpoints) {
   EXPECT_TRUE(b.check(s, clock_at(1, 2)).empty());
 }
 
-TEST(InvariantMonitor, TheScanGivesTheSameBitsForAnyThreadCount) {
+TEST(InvariantMonitor, TheDiagnosticsPassGivesTheSameBitsForAnyThreadCount) {
   Particles s = block();
   for (std::size_t i = 0; i < s.size(); ++i) {
     s.vx[i] = std::sin(0.37 * static_cast<double>(i));
@@ -195,14 +195,15 @@ TEST(InvariantMonitor, TheScanGivesTheSameBitsForAnyThreadCount) {
   }
   const int before = omp_get_max_threads();
   omp_set_num_threads(1);
-  const MonitorReading one = scan_particles(s, kRho0, 0.1, kG, 0);
+  const Diagnostics one = compute_diagnostics(s, kG, kRho0, 0.1);
   omp_set_num_threads(2);
-  const MonitorReading two = scan_particles(s, kRho0, 0.1, kG, 0);
+  const Diagnostics two = compute_diagnostics(s, kG, kRho0, 0.1);
   omp_set_num_threads(before);
   EXPECT_EQ(std::memcmp(&one.e_kin, &two.e_kin, sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(&one.e_pot, &two.e_pot, sizeof(double)), 0);
   EXPECT_EQ(one.fastest, two.fastest);
-  EXPECT_EQ(one.rho_lo_at, two.rho_lo_at);
+  EXPECT_EQ(one.rho_min_at, two.rho_min_at);
+  EXPECT_EQ(std::memcmp(&one.mass, &two.mass, sizeof(double)), 0);
   EXPECT_EQ(one.n_out_of_band, two.n_out_of_band);
   EXPECT_GT(one.n_out_of_band, 0u);
 }
