@@ -129,9 +129,9 @@ struct RunAnalysis {
   // - K_r > kMaxReflection: a structure reflects at most what reaches it; beyond this margin the fit is
   //   not of an incident and a reflected wave;
   // - an incident height that is not steady: H_I of the window's two halves differ by more than
-  //   kSteadyIncident of their mean (7 % in the CI-sized demo over 2–5.5 s, and in the 40 s case-8 run over
-  //   10–23.6 s; a train still ramping up differs by far more). The reflected wave may still be building
-  //   up over a short window: K_r is then its mean over the window.
+  //   kSteadyIncident of their mean (0.3–7 % in the CI-sized demo over 2–6.8 s, 7 % in the 40 s case-8
+  //   run over 10–23.6 s; a train still ramping up differs by far more). The reflected wave may still be
+  //   building up over a short window: K_r is then its mean over the window.
   static constexpr double kLevelBed = 0.05;          // [-] of d
   static constexpr double kMinHarmonicShare = 0.5;   // [-]
   static constexpr double kMaxReflection = 1.2;      // [-]

@@ -58,7 +58,7 @@ SortResult CellIndex::sort(Particles& s, const CellGrid& grid) {
     } else if (!(fx >= 0 && fz >= 0 && fx < grid.nx)) {  // also catches NaN
       key = kEscapedKey;
     } else {
-      key = morton_key(static_cast<std::uint32_t>(fx), cell_row(fz));
+      key = cell_key(static_cast<std::uint32_t>(fx), cell_row(fz));
     }
     keys_[i] = (static_cast<std::uint64_t>(key) << shift) | s.id[i];
   }
@@ -112,40 +112,75 @@ void CellIndex::build_lists(const Particles& s) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
   constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
   const double cell2 = grid_.cell * grid_.cell;
-  list_count_.resize(static_cast<std::size_t>(n));
+  fluid_.above.resize(static_cast<std::size_t>(n));
+  fluid_.below.resize(static_cast<std::size_t>(n));
+  walls_.count.resize(static_cast<std::size_t>(n));
   for (;;) {
-    list_.resize(static_cast<std::size_t>(n) * list_stride_);
-    std::uint32_t longest = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : longest)
+    fluid_.idx.resize(static_cast<std::size_t>(n) * fluid_.stride);
+    walls_.idx.resize(static_cast<std::size_t>(n) * walls_.stride);
+    std::uint32_t longest_fluid = 0, longest_walls = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(max : longest_fluid, longest_walls)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      std::uint32_t* out = list_.data() + i * list_stride_;
-      // Branch-free: every candidate is written, the count advances past the kept ones; the last slot is
-      // a spare that takes the writes once a list is full (then it is built again, longer).
-      const std::size_t cap = list_stride_ - 1;
-      std::size_t count = 0;
+      // The fluid candidates branch-free, in one row of fluid_.stride slots filled from both ends: those of
+      // higher index from the front, those of lower index from the back. Every candidate is written, at
+      // the front or the back, and that end's count advances past it if it is kept; while the two ends
+      // leave a slot between them the writes land there (once they meet, the lists are built again,
+      // longer). The wall candidates, rarer and bunched along the walls, behind a branch.
+      std::uint32_t* fluid = fluid_.idx.data() + i * fluid_.stride;
+      std::uint32_t* wall = walls_.idx.data() + i * walls_.stride;
+      const std::size_t last = fluid_.stride - 1, cap_wall = walls_.stride - 1;
+      std::size_t n_up = 0, n_down = 0, n_wall = 0;
       const double x_i = s.x[i], z_i = s.z[i];
       const int c = static_cast<int>(cell_[i]);
       const int cx = c % grid_.nx, cz = c / grid_.nx;
       const int x_first = cx > 0 ? cx - 1 : 0, x_last = cx + 1 < grid_.nx ? cx + 1 : cx;
       const int z_first = cz > 0 ? cz - 1 : 0, z_last = cz + 1 < grid_.nz ? cz + 1 : cz;
+      const auto self = static_cast<std::uint32_t>(i);
       for (int jz = z_first; jz <= z_last; ++jz) {
         for (int jx = x_first; jx <= x_last; ++jx) {
           const int cj = jz * grid_.nx + jx;
           for (std::uint32_t j = begin_[cj], e = end_[cj]; j < e; ++j) {
             const double dx = x_i - s.x[j], dz = z_i - s.z[j];
-            // A repulsive wall particle (wall_type 0) acts through its normal distance: kept at any distance.
-            const bool keep = ((s.kind[j] != kFluid) & (s.wall_type[j] == 0)) | (dx * dx + dz * dz < cell2);
-            out[std::min(count, cap)] = j;
-            count += keep;
+            const bool near = dx * dx + dz * dz < cell2;
+            if (s.kind[j] != kFluid) {
+              // A repulsive wall particle (wall_type 0) acts through its normal distance: kept at any distance.
+              wall[std::min(n_wall, cap_wall)] = j;
+              n_wall += (s.wall_type[j] == 0) | near;
+              continue;
+            }
+            const bool up = j > self;
+            const std::size_t front = std::min(n_up, last), back = last - std::min(n_down, last);
+            fluid[up ? front : back] = j;
+            n_up += near & up;
+            n_down += near & (j < self);
           }
         }
       }
-      list_count_[i] = static_cast<std::uint32_t>(count);
-      longest = std::max(longest, static_cast<std::uint32_t>(count));
+      fluid_.above[i] = static_cast<std::uint32_t>(n_up);
+      fluid_.below[i] = static_cast<std::uint32_t>(n_down);
+      walls_.count[i] = static_cast<std::uint32_t>(n_wall);
+      longest_fluid = std::max(longest_fluid, static_cast<std::uint32_t>(n_up + n_down));
+      longest_walls = std::max(longest_walls, static_cast<std::uint32_t>(n_wall));
     }
-    if (longest <= list_stride_ - 1) return;
-    list_stride_ = longest + 17;  // denser than ever before: longer lists, built again
+    // Valid if a slot was left between the ends (fluid) or the spare slot was not needed (walls).
+    const bool fluid_full = longest_fluid > fluid_.stride - 1, walls_full = longest_walls > walls_.stride - 1;
+    // Denser than ever before: longer lists, built again.
+    if (fluid_full) fluid_.stride = longest_fluid + 17;
+    if (walls_full) walls_.stride = longest_walls + 9;
+    if (!fluid_full && !walls_full) break;
   }
+  build_strips();
+}
+
+void CellIndex::build_strips() {
+  // The particles are sorted strip by strip (cell_key): each strip's range starts where its first
+  // particle is; an empty strip starts where the next one does.
+  const std::size_t n = cell_.size();
+  const auto nx = static_cast<std::uint32_t>(grid_.nx);
+  const std::size_t n_strips = (nx + kStripColumns - 1) / kStripColumns;
+  strip_begin_.assign(n_strips + 1, static_cast<std::uint32_t>(n));
+  for (std::size_t i = n; i-- > 0;) strip_begin_[(cell_[i] % nx) / kStripColumns] = static_cast<std::uint32_t>(i);
+  for (std::size_t k = n_strips; k-- > 0;) strip_begin_[k] = std::min(strip_begin_[k], strip_begin_[k + 1]);
 }
 
 }  // namespace wavesph

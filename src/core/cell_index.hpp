@@ -1,8 +1,9 @@
 // Cell sort and cell index (STYLE.md "Neighbour search").
 //
 // Space is cut into square cells of side `cell` (≥ 2h, the kernel support). Once per step each particle's
-// cell and its Morton key are computed (once, not in a comparator), the particles are sorted by the
-// composite key (Morton key, particle id) with a stable radix sort — the id makes every key unique, so
+// cell and its key are computed (once, not in a comparator: Morton order within tiles of narrow strips,
+// core/morton.hpp), the particles are sorted by the composite key (cell key, particle id) with a stable
+// radix sort — the id makes every key unique, so
 // the order is the same whatever the input order or thread count — and one permutation is applied to
 // every field. Cell lookup then uses begin/end arrays over a plain linear cell index (row-major, x
 // fastest): a long, shallow flume would leave a Morton-indexed table mostly empty.
@@ -52,14 +53,43 @@ class CellIndex {
   std::uint32_t begin(int c) const { return begin_[c]; }
   std::uint32_t end(int c) const { return end_[c]; }
 
-  // Calls f(j) for every candidate neighbour j of particle i (i itself included): the particles of the
-  // 3×3 cells around i's cell that are closer than one cell side or are not fluid (i's neighbour list,
-  // below), in cell order.
+  // Particle i's candidate neighbours come in three lists, cut from the 3×3 cells around i's cell and
+  // each in cell order: the fluid particles of higher index and those of lower index that are closer than
+  // one cell side, and the wall particles (a repulsive wall particle at any distance, since it acts through
+  // its normal distance, the others within one cell side). i itself is in none. A pass that sums over every
+  // neighbour walks the fluid lists (higher, then lower) and the wall list; a pass that takes each fluid
+  // pair once walks the higher list only.
   template <class F>
-  void for_each_candidate(std::size_t i, F&& f) const {
-    const std::uint32_t* j = list_.data() + i * list_stride_;
-    for (const std::uint32_t* e = j + list_count_[i]; j < e; ++j) f(*j);
+  void for_each_fluid_above(std::size_t i, F&& f) const {
+    const std::uint32_t* row = fluid_.first(i);
+    for (const std::uint32_t *j = row, *e = row + fluid_.above[i]; j < e; ++j) f(*j);
   }
+  template <class F>
+  void for_each_fluid_candidate(std::size_t i, F&& f) const {
+    // The higher from the front of the row, then the lower from its back (in cell order), with one call
+    // site of f (the pair terms stay inlined: notes/performance.md).
+    const std::uint32_t* row = fluid_.first(i);
+    const std::size_t n_up = fluid_.above[i], n = n_up + fluid_.below[i], last = fluid_.stride - 1;
+    for (std::size_t k = 0; k < n; ++k) f(row[k < n_up ? k : last - (k - n_up)]);
+  }
+  template <class F>
+  void for_each_wall_candidate(std::size_t i, F&& f) const {
+    const std::uint32_t* row = walls_.first(i);
+    for (const std::uint32_t *j = row, *e = row + walls_.count[i]; j < e; ++j) f(*j);
+  }
+
+  // The strips of a pass that takes each fluid pair once (for_each_fluid_above) and writes to both
+  // particles of a pair: the cell columns in strips of kStripColumns (core/morton.hpp), numbered along x,
+  // each a contiguous range of the sorted particles. The fluid neighbours of higher index of a particle
+  // in strip k lie in strip k or k + 1, so the particles that two strips of the same parity write to are
+  // disjoint, and each particle receives, while the strips of one parity are walked, from one strip only.
+  // Walking the even strips (in parallel, each strip in order), then the odd ones, each particle's sums
+  // add up in an order that depends on the particles alone, not on the number of threads.
+  struct IndexRange {
+    std::uint32_t begin, end;
+  };
+  std::size_t num_strips() const { return strip_begin_.empty() ? 0 : strip_begin_.size() - 1; }
+  IndexRange strip(std::size_t k) const { return {strip_begin_[k], strip_begin_[k + 1]}; }
 
  private:
   std::uint32_t cell_row(double fz) const;
@@ -68,18 +98,28 @@ class CellIndex {
   CellGrid grid_;
   std::vector<std::uint32_t> cell_;         // linear cell index of each (sorted) particle
   std::vector<std::uint32_t> begin_, end_;  // particle range of each cell
-  // Neighbour lists, built by every sort: for each particle, the particles of its 3×3 cells that are
-  // closer than one cell side (2h + skin: every pair within 2h at both force evaluations of a step, as
-  // the solver re-sorts when a particle would move more than half the skin before the second; after
-  // the corrector's full step that no longer holds, so between steps search the cells, as
-  // free_surface.hpp does) or are not fluid (a wall particle acts
-  // through its normal distance, up to √(4h² + Δb²) away), in cell order: the passes see the same
-  // neighbours in the same order as from the cells, so the sums are the same bits, but skip the two
-  // thirds of the cells' particles beyond the support, whose unpredictable rejection dominated the
-  // passes once the particles leave the initial lattice (notes/performance.md). Fixed stride.
-  std::vector<std::uint32_t> list_;
-  std::vector<std::uint32_t> list_count_;  // entries of each particle's list
-  std::size_t list_stride_ = 48;
+  // Neighbour lists, built by every sort (the three lists above): the candidates closer than one cell
+  // side are every pair within 2h at both force evaluations of a step, 2h + skin, as the solver re-sorts
+  // when a particle would move more than half the skin before the second; after the corrector's full step
+  // that no longer holds, so between steps search the cells, as free_surface.hpp does. The passes skip
+  // the two thirds of the cells' particles beyond the support, whose unpredictable rejection dominated
+  // them once the particles leave the initial lattice (notes/performance.md). Fixed stride per list.
+  struct FluidLists {  // the higher at the front of each particle's row, the lower at its back
+    std::vector<std::uint32_t> idx;
+    std::vector<std::uint32_t> above, below;  // entries of each list
+    std::size_t stride = 48;
+    const std::uint32_t* first(std::size_t i) const { return idx.data() + i * stride; }
+  };
+  struct WallList {
+    std::vector<std::uint32_t> idx;
+    std::vector<std::uint32_t> count;  // entries of each particle's list
+    std::size_t stride = 16;
+    const std::uint32_t* first(std::size_t i) const { return idx.data() + i * stride; }
+  };
+  FluidLists fluid_;
+  WallList walls_;
+  void build_strips();
+  std::vector<std::uint32_t> strip_begin_;  // the first particle of each strip, and the end
   std::vector<std::uint64_t> keys_;
   std::vector<std::uint32_t> perm_;
   RadixSort radix_;

@@ -33,31 +33,53 @@ inline double squared_distance(double dx, double dz) {
 
 // Whether a pass sums over the particle itself (the Shepard filter's Σ_b m_b W_ab does).
 enum class WithSelf : bool { kNo = false, kYes = true };
+// Which fluid neighbours a pass visits: all of them, or those of higher index only (a pass that takes
+// each fluid pair once and writes to both of its particles: CellIndex's strips).
+enum class FluidPairs : bool { kAll = false, kAbove = true };
 
-// Calls on_fluid(pair) for each fluid neighbour j of particle i with |r_ij|² < four_h2 (i itself only
-// with kWithSelf), and on_wall(pair) for each wall particle among i's candidates at any distance (a
-// repulsive wall acts through its normal distance; a pass that wants a cut-off tests pair.r2 itself), in
-// the order of i's neighbour list, so that every pass sums in the same order. Each functor is called from
-// one place: with two call sites of the candidate loop GCC stops inlining the pair terms
-// (notes/performance.md).
-template <WithSelf kWithSelf = WithSelf::kNo, class OnFluid, class OnWall>
+// Calls on_fluid(pair) for each fluid neighbour j of particle i with |r_ij|² < four_h2 (i itself first, with
+// kWithSelf; only j > i with kAbove), then on_wall(pair) for each wall particle among i's candidates at any
+// distance (a repulsive wall acts through its normal distance; a pass that wants a cut-off tests pair.r2
+// itself), in the order of i's neighbour lists, so that every pass sums in the same order. Each functor is
+// called from one place: with two call sites GCC stops inlining the pair terms (notes/performance.md).
+template <WithSelf kWithSelf = WithSelf::kNo, FluidPairs kPairs = FluidPairs::kAll, class OnFluid, class OnWall>
 inline void for_each_pair(const Particles& s, const CellIndex& cells, std::size_t i, double four_h2,
                           OnFluid&& on_fluid, OnWall&& on_wall) {
-  constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
   const double x_i = s.x[i], z_i = s.z[i];
-  cells.for_each_candidate(i, [&](std::uint32_t j) {
+  if constexpr (kWithSelf == WithSelf::kYes) on_fluid(Pair{static_cast<std::uint32_t>(i), 0.0, 0.0, 0.0});
+  auto fluid = [&](std::uint32_t j) {
     const double dx = x_i - s.x[j], dz = z_i - s.z[j];
     const double r2 = squared_distance(dx, dz);
-    if (s.kind[j] != kFluid) {
-      on_wall(Pair{j, dx, dz, r2});
-      return;
-    }
-    if (r2 >= four_h2) return;
-    if constexpr (kWithSelf == WithSelf::kNo) {
-      if (j == static_cast<std::uint32_t>(i)) return;
-    }
-    on_fluid(Pair{j, dx, dz, r2});
+    if (r2 < four_h2) on_fluid(Pair{j, dx, dz, r2});
+  };
+  if constexpr (kPairs == FluidPairs::kAbove) {
+    cells.for_each_fluid_above(i, fluid);
+  } else {
+    cells.for_each_fluid_candidate(i, fluid);
+  }
+  cells.for_each_wall_candidate(i, [&](std::uint32_t j) {
+    const double dx = x_i - s.x[j], dz = z_i - s.z[j];
+    on_wall(Pair{j, dx, dz, squared_distance(dx, dz)});
   });
+}
+
+// Calls on_particle(i) for every fluid particle i, strip by strip: the even strips in parallel, each in
+// increasing index, then the odd ones (CellIndex::strip). A pass that takes each fluid pair once, from its
+// particle of lower index (FluidPairs::kAbove), and adds to both particles' sums, sums each particle's
+// contributions in an order that depends on the particles alone: the same bits for any number of threads.
+template <class OnParticle>
+inline void for_each_fluid_particle_by_strips(const Particles& s, const CellIndex& cells, OnParticle&& on_particle) {
+  constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
+  const std::ptrdiff_t n_strips = static_cast<std::ptrdiff_t>(cells.num_strips());
+  for (std::ptrdiff_t parity = 0; parity < 2; ++parity) {
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::ptrdiff_t k = parity; k < n_strips; k += 2) {
+      const CellIndex::IndexRange strip = cells.strip(static_cast<std::size_t>(k));
+      for (std::uint32_t i = strip.begin; i < strip.end; ++i) {
+        if (s.kind[i] == kFluid) on_particle(i);
+      }
+    }
+  }
 }
 
 // A pass that does not sum over wall particles.

@@ -102,11 +102,12 @@ class DensityDiffusion {
     }
   }
 
-  // The pair's share of D_i [kg/m³/s]: r_ij = (dx, dz), ∇_i W_ij = f·r_ij, r2 = |r_ij|², vol_j = m_j/ρ_j [m²].
-  double pair(std::size_t i, std::size_t j, double dx, double dz, double f, double r2, double vol_j) const {
+  // What the pair (i, j) shares of D_i and D_j [kg/m⁴/s]: D_i += V_j·share, D_j −= V_i·share (ψ_ji = −ψ_ij).
+  // r_ij = (dx, dz), ∇_i W_ij = f·r_ij, r2 = |r_ij|².
+  double share(std::size_t i, std::size_t j, double dx, double dz, double f, double r2) const {
     double psi = 2.0 * (rho_dyn_[j] - rho_dyn_[i]);
     if (renormalised_) psi += (grad_x_[i] + grad_x_[j]) * dx + (grad_z_[i] + grad_z_[j]) * dz;  // −(…)·r_ji
-    return -coef_ * psi * f * r2 / (r2 + eta2_) * vol_j;  // r_ji·∇_i W_ij = −f·r2
+    return -coef_ * psi * f * r2 / (r2 + eta2_);  // r_ji·∇_i W_ij = −f·r2
   }
  private:
   double delta_;   // δ [-]

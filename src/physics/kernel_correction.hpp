@@ -46,29 +46,58 @@ class KernelCorrection {
     return s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid) && s.x[i] >= x_min;
   }
 
-  // c_a of every particle (1 where `corrects` is false), from the current positions and densities.
+  // c_a of every particle (1 where `corrects` is false), from the current positions and densities. Each
+  // fluid pair once: its share −F_ab r_ab ⊗ r_ab (even in the pair) goes to A_a weighted by V_b and to A_b
+  // weighted by V_a, strip by strip (for_each_fluid_particle_by_strips: the same bits for any number of
+  // threads); a particle more than 2h before x_min has no corrected neighbour and is skipped.
   template <class Kernel>
   void compute(const Particles& s, const CellIndex& cells, const Kernel& kernel,
                double x_min = -std::numeric_limits<double>::infinity()) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-    const double four_h2 = 4.0 * kernel.h() * kernel.h();
+    const double two_h = 2.0 * kernel.h(), four_h2 = two_h * two_h;
     c_.resize(s.size());
-#pragma omp parallel for schedule(dynamic, 256)
+    moments_.resize(s.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) moments_[i] = Moment{};
+    for_each_fluid_particle_by_strips(s, cells, [&](std::uint32_t i) {
+      if (s.x[i] < x_min - two_h) return;
+      const double vol_i = s.m[i] / s.rho[i];
+      Moment a;
+      for_each_pair<WithSelf::kNo, FluidPairs::kAbove>(
+          s, cells, i, four_h2,
+          [&](const Pair& q) {
+            const double f = -kernel.f(std::sqrt(q.r2));
+            const double xx = f * q.dx * q.dx, xz = f * q.dx * q.dz, zz = f * q.dz * q.dz;
+            const double vol_j = s.m[q.j] / s.rho[q.j];
+            a.xx += vol_j * xx;
+            a.xz += vol_j * xz;
+            a.zz += vol_j * zz;
+            if (corrects(s, q.j, x_min)) {
+              Moment& b = moments_[q.j];
+              b.xx += vol_i * xx;
+              b.xz += vol_i * xz;
+              b.zz += vol_i * zz;
+            }
+          },
+          [&](const Pair& q) {  // the walls within 2h count in a's support (the header)
+            if (q.r2 >= four_h2) return;
+            const double vf = -s.m[q.j] / s.rho[q.j] * kernel.f(std::sqrt(q.r2));
+            a.xx += vf * q.dx * q.dx;
+            a.xz += vf * q.dx * q.dz;
+            a.zz += vf * q.dz * q.dz;
+          });
+      Moment& own = moments_[i];
+      own.xx += a.xx;
+      own.xz += a.xz;
+      own.zz += a.zz;
+    });
+#pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       c_[i] = 1.0;
       if (!corrects(s, static_cast<std::size_t>(i), x_min)) continue;
-      double a_xx = 0, a_xz = 0, a_zz = 0;
-      auto add_moment = [&](const Pair& q) {
-        const double vf = -s.m[q.j] / s.rho[q.j] * kernel.f(std::sqrt(q.r2));
-        a_xx += vf * q.dx * q.dx;
-        a_xz += vf * q.dx * q.dz;
-        a_zz += vf * q.dz * q.dz;
-      };
-      for_each_pair(s, cells, static_cast<std::size_t>(i), four_h2, add_moment, [&](const Pair& q) {
-        if (q.r2 < four_h2) add_moment(q);
-      });
-      const double half_tr = 0.5 * (a_xx + a_zz), half_diff = 0.5 * (a_xx - a_zz);
-      const double lambda = half_tr - std::sqrt(half_diff * half_diff + a_xz * a_xz);
+      const Moment& m = moments_[i];
+      const double half_tr = 0.5 * (m.xx + m.zz), half_diff = 0.5 * (m.xx - m.zz);
+      const double lambda = half_tr - std::sqrt(half_diff * half_diff + m.xz * m.xz);
       if (lambda > kSurfaceLambda) c_[i] = 1.0 / half_tr;
     }
   }
@@ -78,7 +107,11 @@ class KernelCorrection {
   double c(std::size_t i) const { return c_[i]; }
 
  private:
-  std::vector<double> c_;  // c_a [-]
+  struct Moment {
+    double xx = 0, xz = 0, zz = 0;  // A_a [-]
+  };
+  std::vector<double> c_;         // c_a [-]
+  std::vector<Moment> moments_;  // A_a of the current computation (scratch)
 };
 
 }  // namespace wavesph

@@ -21,9 +21,11 @@ struct FluidSelf {
   double c;       // sound speed [m/s]
   double p;       // pressure [Pa]
   double p_rho2;  // P/ρ² [m^5/(kg s^2)]
+  double m;       // mass [kg]
+  double vol;     // m/ρ [m²]
 
   static FluidSelf of(const Particles& s, std::size_t i) {
-    return {i, s.x[i], s.z[i], s.vx[i], s.vz[i], s.rho[i], s.c[i], s.p[i], s.p_rho2[i]};
+    return {i, s.x[i], s.z[i], s.vx[i], s.vz[i], s.rho[i], s.c[i], s.p[i], s.p_rho2[i], s.m[i], s.vol[i]};
   }
 };
 
@@ -92,6 +94,30 @@ struct PairSums {
   double uxs = 0, uzs = 0;  // XSPH sums Σ_b m_b v_ba W_ab/ρ̄_ab [m/s]
   double ax_caisson = 0;    // the part of ax that the caisson's wall particles exert [m/s²]
   bool leak = false;        // a is behind a wall
+
+  // Adds the sums of another part of a's pairs.
+  void add(const PairSums& o) {
+    ax += o.ax;
+    az += o.az;
+    drho += o.drho;
+    mu_max = mu_max > o.mu_max ? mu_max : o.mu_max;
+    uxs += o.uxs;
+    uzs += o.uzs;
+    ax_caisson += o.ax_caisson;
+    leak = leak || o.leak;
+  }
+};
+
+// Both particles of a fluid pair (a, b) as the targets of its terms, when the pair is taken once: a's sums
+// (kept while a's neighbours are walked) and b's (in the evaluation's store), each with the model's own
+// sums of the viscosity. A term computes what the two share once and adds it to both, weighted by the
+// other particle's mass or volume: a term odd in r_ab (a force) enters b's sums with the opposite sign.
+template <class ViscositySums>
+struct PairTargets {
+  PairSums& a;
+  ViscositySums& va;
+  PairSums& b;
+  ViscositySums& vb;
 };
 
 }  // namespace wavesph

@@ -1,10 +1,13 @@
 // Viscosity models of the momentum equation (DESIGN.md §2). Each is a value type holding its parameters,
-// chosen at compile time, that owns its pair term; the force evaluation (wcsph_forces.hpp) calls, for
-// each fluid particle a and each fluid neighbour b,
-//   pi_ab(a, pair, s)            if the model has it: a term along ∇_a W_ab, added to P_a/ρ_a² + P_b/ρ_b²;
-//   add_pair(a, pair, s, v, sums) if the model has it: its acceleration of a, after the pressure term;
-// around them begin(s, i) makes the model's per-particle sums v and finish(s, a, v) stores what they
-// give. A new model is one struct here (kName, from(), its terms) and one line in solver_registry.cpp.
+// chosen at compile time, that owns its pair term; the force evaluation (wcsph_forces.hpp) takes each
+// fluid pair (a, b) once and calls
+//   pi_ab(a, pair, s)                 if the model has it: a term along ∇_a W_ab, added to P_a/ρ_a² + P_b/ρ_b²
+//                                     (symmetric in the pair, so the one value serves both particles);
+//   add_pair(a, own, pair, s, t)      if the model has it: its acceleration of a and of b and its own sums of
+//                                     both (PairTargets t, pair_record.hpp), after the pressure term;
+// own = begin(s, i) is what the model reads of a once before a's pairs; finish(s, i, rho, v) stores what
+// a's sums v give once every pair is in. A new model is one struct here (kName, from(), its terms) and one
+// line in solver_registry.cpp.
 //
 // artificial (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, eq. 4.2):
 //   Π_ab = −α c̄_ab μ_ab / ρ̄_ab  when v_ab·r_ab < 0, else 0,   μ_ab = h v_ab·r_ab / (|r_ab|² + η²)
@@ -19,6 +22,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <string_view>
 
 #include "core/particles.hpp"
@@ -28,8 +32,11 @@
 
 namespace wavesph {
 
-// A model without per-particle sums.
-struct NoViscositySums {};
+// A model without per-particle sums, or without anything to read of a before its pairs.
+struct NoViscositySums {
+  void add(const NoViscositySums&) {}
+};
+struct NoViscosityOwn {};
 
 struct ArtificialViscosity {
   static constexpr std::string_view kName = "artificial";
@@ -41,8 +48,9 @@ struct ArtificialViscosity {
   static ArtificialViscosity from(const SphParams& p) { return {p.alpha, p.h, p.eta2()}; }
 
   using Sums = NoViscositySums;
-  Sums begin(const Particles&, std::size_t) const { return {}; }
-  void finish(Particles&, const FluidSelf&, const Sums&) const {}
+  using Own = NoViscosityOwn;
+  Own begin(const Particles&, std::size_t) const { return {}; }
+  void finish(Particles&, std::size_t, double, const Sums&) const {}
 
   // Π_ab [m^5/(kg s^2)], added to P_a/ρ_a² + P_b/ρ_b².
   double pi_ab(double vdotr, double r2, double c_a, double c_b, double rho_a, double rho_b) const {
@@ -67,8 +75,9 @@ struct LaminarViscosity {
   static LaminarViscosity from(const SphParams& p) { return {p.nu0, p.eta2()}; }
 
   using Sums = NoViscositySums;
-  Sums begin(const Particles&, std::size_t) const { return {}; }
-  void finish(Particles&, const FluidSelf&, const Sums&) const {}
+  using Own = NoViscosityOwn;
+  Own begin(const Particles&, std::size_t) const { return {}; }
+  void finish(Particles&, std::size_t, double, const Sums&) const {}
 
   // Coefficient of v_ab in the laminar term; f_ab = (dW/dr)/r so r_ab·∇_a W_ab = f_ab·r².
   double coefficient(double m_b, double f_ab, double r2, double rho_a, double rho_b) const {
@@ -78,11 +87,15 @@ struct LaminarViscosity {
   double coefficient(double m_b, double f_ab, double r2, double inv_rr) const {
     return m_b * 4.0 * nu0 * f_ab * r2 * inv_rr;
   }
-  template <class Sums>
-  void add_pair(const FluidSelf&, const FluidPair& q, const Particles&, Sums&, PairSums& sums) const {
-    const double lam = coefficient(q.m_j, q.f, q.r2, q.inv_rr);
-    sums.ax += lam * q.dvx;
-    sums.az += lam * q.dvz;
+  // The pair's term per unit mass of the other particle, odd in the pair (v_ba = −v_ab).
+  template <class Own, class Sums>
+  void add_pair(const FluidSelf& a, const Own&, const FluidPair& q, const Particles&, PairTargets<Sums>& t) const {
+    const double lam = 4.0 * nu0 * q.f * q.r2 * q.inv_rr;
+    const double lx = lam * q.dvx, lz = lam * q.dvz;
+    t.a.ax += q.m_j * lx;
+    t.a.az += q.m_j * lz;
+    t.b.ax -= a.m * lx;
+    t.b.az -= a.m * lz;
   }
 };
 
@@ -103,37 +116,58 @@ struct LaminarSpsViscosity : LaminarViscosity {
     return v;
   }
 
-  // The lagged stress of a over ρ_a², and the velocity gradient Σ_b V_b (v_b − v_a) ⊗ ∇_a W_ab.
-  struct Sums {
-    double txx_i, txz_i, tzz_i;          // τ_a/ρ_a² [m^5/(kg s^2)]
-    double gxx = 0, gxz = 0, gzx = 0, gzz = 0;  // ∂v_x/∂x, ∂v_x/∂z, ∂v_z/∂x, ∂v_z/∂z [1/s]
+  // The lagged stress of a over ρ_a², read once before a's pairs.
+  struct Own {
+    double txx, txz, tzz;  // τ_a/ρ_a² [m^5/(kg s^2)]
   };
-  Sums begin(const Particles& s, std::size_t i) const {
+  // The velocity gradient Σ_b V_b (v_b − v_a) ⊗ ∇_a W_ab.
+  struct Sums {
+    double gxx = 0, gxz = 0, gzx = 0, gzz = 0;  // ∂v_x/∂x, ∂v_x/∂z, ∂v_z/∂x, ∂v_z/∂z [1/s]
+    void add(const Sums& o) {
+      gxx += o.gxx;
+      gxz += o.gxz;
+      gzx += o.gzx;
+      gzz += o.gzz;
+    }
+  };
+  Own begin(const Particles& s, std::size_t i) const {
     const double inv = s.inv_rho2[i];
     return {s.tau_xx[i] * inv, s.tau_xz[i] * inv, s.tau_zz[i] * inv};
   }
-  void add_pair(const FluidSelf& a, const FluidPair& q, const Particles& s, Sums& v, PairSums& sums) const {
-    LaminarViscosity::add_pair(a, q, s, v, sums);
+  // The laminar term, then the gradient's share (even in the pair: v_ba ⊗ r_ba = v_ab ⊗ r_ab), weighted by
+  // the other particle's volume, and the stress term (odd), by its mass.
+  void add_pair(const FluidSelf& a, const Own& own, const FluidPair& q, const Particles& s,
+                PairTargets<Sums>& t) const {
+    LaminarViscosity::add_pair(a, own, q, s, t);
     const std::uint32_t j = q.j;
-    const double vol_f = s.vol[j] * q.f;  // (m_b/ρ_b) ∇W = vol_f·r_ab
-    v.gxx -= vol_f * q.dvx * q.dx;
-    v.gxz -= vol_f * q.dvx * q.dz;
-    v.gzx -= vol_f * q.dvz * q.dx;
-    v.gzz -= vol_f * q.dvz * q.dz;
+    const double fx = q.f * q.dx, fz = q.f * q.dz;  // ∇_a W_ab
+    const double gxx = q.dvx * fx, gxz = q.dvx * fz, gzx = q.dvz * fx, gzz = q.dvz * fz;
+    const double vol_j = s.vol[j];
+    t.va.gxx -= vol_j * gxx;
+    t.va.gxz -= vol_j * gxz;
+    t.va.gzx -= vol_j * gzx;
+    t.va.gzz -= vol_j * gzz;
+    t.vb.gxx -= a.vol * gxx;
+    t.vb.gxz -= a.vol * gxz;
+    t.vb.gzx -= a.vol * gzx;
+    t.vb.gzz -= a.vol * gzz;
     const double inv = s.inv_rho2[j];
-    const double sxx = v.txx_i + s.tau_xx[j] * inv;
-    const double sxz = v.txz_i + s.tau_xz[j] * inv;
-    const double szz = v.tzz_i + s.tau_zz[j] * inv;
-    sums.ax += q.m_j * q.f * (sxx * q.dx + sxz * q.dz);
-    sums.az += q.m_j * q.f * (sxz * q.dx + szz * q.dz);
+    const double sxx = own.txx + s.tau_xx[j] * inv;
+    const double sxz = own.txz + s.tau_xz[j] * inv;
+    const double szz = own.tzz + s.tau_zz[j] * inv;
+    const double tx = sxx * fx + sxz * fz, tz = sxz * fx + szz * fz;
+    t.a.ax += q.m_j * tx;
+    t.a.az += q.m_j * tz;
+    t.b.ax -= a.m * tx;
+    t.b.az -= a.m * tz;
   }
   // The stress of this evaluation, where the next one reads it (Particles::tau_new_*, swapped in after the
   // pass).
-  void finish(Particles& s, const FluidSelf& a, const Sums& v) const {
-    const SpsStress t = sps_stress(v.gxx, v.gxz, v.gzx, v.gzz, a.rho, cs, ci, delta);
-    s.tau_new_xx[a.i] = t.xx;
-    s.tau_new_xz[a.i] = t.xz;
-    s.tau_new_zz[a.i] = t.zz;
+  void finish(Particles& s, std::size_t i, double rho, const Sums& v) const {
+    const SpsStress t = sps_stress(v.gxx, v.gxz, v.gzx, v.gzz, rho, cs, ci, delta);
+    s.tau_new_xx[i] = t.xx;
+    s.tau_new_xz[i] = t.xz;
+    s.tau_new_zz[i] = t.zz;
   }
 };
 
@@ -143,7 +177,7 @@ concept HasPressureTerm = requires(const V v, const FluidSelf& a, const FluidPai
   v.pi_ab(a, q, s);
 };
 template <class V>
-concept HasPairTerm = requires(const V v, const FluidSelf& a, const FluidPair& q, const Particles& s,
-                               typename V::Sums& sums, PairSums& out) { v.add_pair(a, q, s, sums, out); };
+concept HasPairTerm = requires(const V v, const FluidSelf& a, const typename V::Own& own, const FluidPair& q,
+                               const Particles& s, PairTargets<typename V::Sums>& t) { v.add_pair(a, own, q, s, t); };
 
 }  // namespace wavesph

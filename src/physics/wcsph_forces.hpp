@@ -1,6 +1,4 @@
-// One force evaluation of weakly compressible SPH (DESIGN.md §2): for every fluid particle a, in one
-// gather over its neighbours (each thread writes only its own particle, so the sums are the same bits
-// for any thread count),
+// One force evaluation of weakly compressible SPH (DESIGN.md §2): for every fluid particle a,
 //   continuity   dρ_a/dt = Σ_b m_b v_ab·∇_a W_ab [+ D_a]                          (Monaghan 1992, eq. 3.8)
 //   [D_a: density diffusion, δ-SPH with the hydrostatic part removed, density_diffusion.hpp; with the
 //    plain gradient ∇_a W_ab also under kKgc]
@@ -10,9 +8,13 @@
 //   XSPH         dr_a/dt = v_a + ε Σ_b m_b v_ba W_ab / ρ̄_ab                       (Monaghan 1989)
 //   time step    Δt = CFL·min(min_a √(h/|f_a|), min_a h/(c0 + max_b |μ_ab|))      (Monaghan & Kos 1999)
 // Sums over b run over fluid neighbours only; wall particles act only through their wall type's term.
-// The pairs come from the one traversal (core/pair_loop.hpp); each fluid pair is set up once as a
-// FluidPair (pair_record.hpp) and handed to the terms: continuity and pressure here, the viscosity's terms
-// in its model (viscosity.hpp), the wall's in the wall type of the particle (wall_set.hpp: repulsive_wall.hpp, dummy_wall.hpp).
+// The pairs come from the one traversal (core/pair_loop.hpp). Each fluid pair is taken once, from the
+// particle of lower index: it is set up once as a FluidPair (pair_record.hpp), and its terms — continuity
+// and pressure here, the viscosity's in its model (viscosity.hpp) — compute what a and b share once and add
+// it to both (PairTargets). The pairs are walked strip by strip, the even strips then the odd ones
+// (CellIndex::strip), so that the sums are the same bits for any thread count; a last pass over the
+// particles turns the sums into the rates. The wall's terms, in the wall type of the particle (wall_set.hpp:
+// repulsive_wall.hpp, dummy_wall.hpp), act on the fluid particle alone.
 // What the case does not name is not compiled in (Kernel, Viscosity, kXsph, kKgc and Wall are policies).
 // The density diffusion is chosen once per evaluation: the pair loop is compiled with and without it.
 #pragma once
@@ -22,6 +24,7 @@
 #include <cstdint>
 #include <limits>
 #include <type_traits>
+#include <vector>
 
 #include "core/cell_index.hpp"
 #include "core/pair_loop.hpp"
@@ -92,34 +95,33 @@ class WcsphForces {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
     const double h = prm_.h, four_h2 = 4.0 * h * h;
     constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
+    sums_.resize(s.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) sums_[i] = ParticleSums{};
+    // Each fluid pair once, from the particle of lower index, into the sums of both (the same bits for any
+    // number of threads).
+    for_each_fluid_particle_by_strips(s, cells, [&](std::uint32_t i) { add_particle<kDiffusion>(s, cells, i, four_h2); });
     double dt_f = std::numeric_limits<double>::infinity();
     double dt_cv = std::numeric_limits<double>::infinity();
     std::int64_t leaked = std::numeric_limits<std::int64_t>::max();
-
-#pragma omp parallel for schedule(dynamic, 256) reduction(min : dt_f, dt_cv, leaked)
+#pragma omp parallel for schedule(static) reduction(min : dt_f, dt_cv, leaked)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       if (s.kind[i] != kFluid) {
         if constexpr (Viscosity::kNeedsSps) s.tau_new_xx[i] = s.tau_new_xz[i] = s.tau_new_zz[i] = 0.0;
         continue;
       }
-      const FluidSelf a = FluidSelf::of(s, static_cast<std::size_t>(i));
-      PairSums sums;
-      sums.az = prm_.g;
-      typename Viscosity::Sums v = visc_.begin(s, a.i);
-      for_each_pair(
-          s, cells, a.i, four_h2, [&](const Pair& q) { add_fluid_pair<kDiffusion>(a, q, s, v, sums); },
-          [&](const Pair& q) { wall_.add_pair(a, q, s, kernel_, track_caisson_, sums); });
-
-      s.ax[i] = sums.ax;
-      s.az[i] = sums.az;
+      const PairSums& sums = sums_[i].p;
+      const double ax = sums.ax, az = prm_.g + sums.az;
+      s.ax[i] = ax;
+      s.az[i] = az;
       s.drho[i] = sums.drho;
       if (track_caisson_) s.ax_caisson[i] = sums.ax_caisson;
       if constexpr (kXsph) {
-        s.ux[i] = a.vx + prm_.xsph_eps * sums.uxs;
-        s.uz[i] = a.vz + prm_.xsph_eps * sums.uzs;
+        s.ux[i] = s.vx[i] + prm_.xsph_eps * sums.uxs;
+        s.uz[i] = s.vz[i] + prm_.xsph_eps * sums.uzs;
       }
-      visc_.finish(s, a, v);
-      const double fa = std::sqrt(sums.ax * sums.ax + sums.az * sums.az);
+      visc_.finish(s, static_cast<std::size_t>(i), s.rho[i], sums_[i].v);
+      const double fa = std::sqrt(ax * ax + az * az);
       if (fa > 0.0) dt_f = std::min(dt_f, std::sqrt(h / fa));
       dt_cv = std::min(dt_cv, h / (prm_.c0 + sums.mu_max));
       if (sums.leak) leaked = std::min<std::int64_t>(leaked, i);
@@ -135,37 +137,86 @@ class WcsphForces {
     return res;
   }
 
-  // The terms of one fluid pair (a, b): the pair set up once, then continuity, the pressure term (with the
-  // viscosity's part along ∇W), the viscosity's own term, XSPH and the time step's μ_ab.
-  template <bool kDiffusion, class ViscositySums>
-  void add_fluid_pair(const FluidSelf& a, const Pair& q, const Particles& s, ViscositySums& v,
-                      PairSums& sums) const {
+  // Fluid particle i's pairs: with each fluid neighbour of higher index (into both particles' sums) and
+  // with its wall particles (into its own); its own part, summed here, joins what earlier particles left in
+  // its sums.
+  template <bool kDiffusion>
+  void add_particle(const Particles& s, const CellIndex& cells, std::uint32_t i, double four_h2) const {
+    const FluidSelf a = FluidSelf::of(s, i);
+    const typename Viscosity::Own own = visc_.begin(s, i);
+    PairSums sums;
+    typename Viscosity::Sums v;
+    for_each_pair<WithSelf::kNo, FluidPairs::kAbove>(
+        s, cells, i, four_h2,
+        [&](const Pair& q) {
+          ParticleSums& b = sums_[q.j];
+          PairTargets<typename Viscosity::Sums> t{sums, v, b.p, b.v};
+          add_fluid_pair<kDiffusion>(a, own, q, s, t);
+        },
+        [&](const Pair& q) { wall_.add_pair(a, q, s, kernel_, track_caisson_, sums); });
+    sums_[i].p.add(sums);
+    sums_[i].v.add(v);
+  }
+
+  // The terms of one fluid pair (a, b), into both: the pair set up once, then continuity (even in the
+  // pair), the pressure term with the viscosity's part along ∇W (odd), the viscosity's own term, XSPH
+  // (odd) and the time step's μ_ab.
+  template <bool kDiffusion>
+  void add_fluid_pair(const FluidSelf& a, const typename Viscosity::Own& own, const Pair& q, const Particles& s,
+                      PairTargets<typename Viscosity::Sums>& t) const {
     const std::uint32_t j = q.j;
     const FluidPair p = FluidPair::of(a, q, s, kernel_, prm_.eta2());
     double coef = a.p_rho2 + s.p_rho2[j];
+    // Continuity and the pressure term with the corrected gradient ∇̃_a W_ab = f_c·r_ab under kKgc, the
+    // viscous terms with the plain one (kernel_correction.hpp).
+    double f_c = p.f;
+    if constexpr (kKgc) f_c = p.f * correction_.factor(a.i, j);
+    const double cont = f_c * p.vdotr;
+    t.a.drho += p.m_j * cont;
+    t.b.drho += a.m * cont;
+    if constexpr (kDiffusion) {
+      const double d = diffusion_.share(a.i, j, q.dx, q.dz, p.f, q.r2);
+      t.a.drho += s.vol[j] * d;
+      t.b.drho -= a.vol * d;
+    }
+    double fx, fz;
     if constexpr (kKgc) {
-      // Continuity and the pressure term with the corrected gradient ∇̃_a W_ab = f_c·r_ab, the viscous
-      // terms with the plain one (kernel_correction.hpp).
-      const double f_c = p.f * correction_.factor(a.i, j);
-      sums.drho += p.m_j * f_c * p.vdotr;
-      sums.ax -= p.m_j * coef * f_c * q.dx;
-      sums.az -= p.m_j * coef * f_c * q.dz;
-      coef = 0.0;
+      fx = coef * f_c * q.dx;
+      fz = coef * f_c * q.dz;
+      if constexpr (HasPressureTerm<Viscosity>) {
+        const double pi_f = visc_.pi_ab(a, p, s) * p.f;
+        fx += pi_f * q.dx;
+        fz += pi_f * q.dz;
+      }
     } else {
-      sums.drho += p.m_j * p.f * p.vdotr;
+      if constexpr (HasPressureTerm<Viscosity>) coef += visc_.pi_ab(a, p, s);
+      fx = coef * p.f * q.dx;
+      fz = coef * p.f * q.dz;
     }
-    if constexpr (kDiffusion) sums.drho += diffusion_.pair(a.i, j, q.dx, q.dz, p.f, q.r2, s.vol[j]);
-    if constexpr (HasPressureTerm<Viscosity>) coef += visc_.pi_ab(a, p, s);
-    sums.ax -= p.m_j * coef * p.f * q.dx;
-    sums.az -= p.m_j * coef * p.f * q.dz;
-    if constexpr (HasPairTerm<Viscosity>) visc_.add_pair(a, p, s, v, sums);
+    t.a.ax -= p.m_j * fx;
+    t.a.az -= p.m_j * fz;
+    t.b.ax += a.m * fx;
+    t.b.az += a.m * fz;
+    if constexpr (HasPairTerm<Viscosity>) visc_.add_pair(a, own, p, s, t);
     if constexpr (kXsph) {
-      const double w = p.m_j * kernel_.w(p.r) * 2.0 / (a.rho + p.rho_j);
-      sums.uxs -= w * p.dvx;
-      sums.uzs -= w * p.dvz;
+      const double w = kernel_.w(p.r) * 2.0 / (a.rho + p.rho_j);
+      const double wx = w * p.dvx, wz = w * p.dvz;
+      t.a.uxs -= p.m_j * wx;
+      t.a.uzs -= p.m_j * wz;
+      t.b.uxs += a.m * wx;
+      t.b.uzs += a.m * wz;
     }
-    sums.mu_max = std::max(sums.mu_max, p.mu(prm_.h, a.rho));
+    const double mu = p.mu(prm_.h, a.rho);
+    t.a.mu_max = std::max(t.a.mu_max, mu);
+    t.b.mu_max = std::max(t.b.mu_max, mu);
   }
+
+  // A fluid particle's sums of one evaluation: its pairs' and its viscosity model's. Each in cache lines of
+  // its own: the strips of one parity write to neighbouring particles from different threads.
+  struct alignas(64) ParticleSums {
+    PairSums p;
+    [[no_unique_address]] typename Viscosity::Sums v;
+  };
 
   Kernel kernel_;
   Viscosity visc_;
@@ -179,6 +230,7 @@ class WcsphForces {
   struct NoCorrection {};
   [[no_unique_address]] mutable std::conditional_t<kKgc, KernelCorrection, NoCorrection> correction_;
   mutable DensityDiffusion diffusion_;  // δ and ρ'_a of the current evaluation (scratch)
+  mutable std::vector<ParticleSums> sums_;  // of the current evaluation, per particle (scratch)
 };
 
 }  // namespace wavesph

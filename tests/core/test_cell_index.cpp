@@ -76,7 +76,20 @@ TEST(CellIndex, SortMovesEveryStateField) {
   EXPECT_GE(checked, 15u);  // every state field of the list was looked at
 }
 
-TEST(CellIndex, OrderIsMortonThenIdWhateverTheInputOrder) {
+// The cell key: strips of 4 columns along x, 4×4 tiles up each strip, Morton order inside a tile.
+TEST(CellIndex, CellKeyOrdersStripsThenTilesThenMorton) {
+  EXPECT_LT(cell_key(3, 60000), cell_key(4, 0));  // a whole strip before the next
+  EXPECT_LT(cell_key(3, 3), cell_key(0, 4));      // a whole tile before the one above it
+  // Inside a tile: Morton order, (0,0) (1,0) (0,1) (1,1) (2,0) …
+  EXPECT_LT(cell_key(0, 0), cell_key(1, 0));
+  EXPECT_LT(cell_key(1, 0), cell_key(0, 1));
+  EXPECT_LT(cell_key(0, 1), cell_key(1, 1));
+  EXPECT_LT(cell_key(1, 1), cell_key(2, 0));
+  EXPECT_EQ(cell_key(5, 9) & 0xfu, morton_key(1, 1));
+  EXPECT_LT(cell_key(65534, 65534), 0xfffffffdu);  // below the keys of lost, escaped and sunk particles
+}
+
+TEST(CellIndex, OrderIsTheCellKeyThenIdWhateverTheInputOrder) {
   Particles a = random_particles(3000, 2);
   Particles b = a;
   // b: the same particles in another order.
@@ -89,12 +102,12 @@ TEST(CellIndex, OrderIsMortonThenIdWhateverTheInputOrder) {
   cb.sort(b, unit_grid());
   EXPECT_EQ(a.id, b.id);
   EXPECT_EQ(a.x, b.x);
-  // Sorted by (Morton key of the cell, id): ties (same cell) broken by id.
+  // Sorted by (key of the cell, id): ties (same cell) broken by id.
   const CellGrid g = unit_grid();
   auto key = [&](std::size_t i) {
     const auto cx = static_cast<std::uint32_t>((a.x[i] - g.x_lo) / g.cell);
     const auto cz = static_cast<std::uint32_t>((a.z[i] - g.z_lo) / g.cell);
-    return std::pair{morton_key(cx, cz), a.id[i]};
+    return std::pair{cell_key(cx, cz), a.id[i]};
   };
   for (std::size_t i = 1; i < a.size(); ++i) ASSERT_LT(key(i - 1), key(i));
   // Sorting a sorted store again changes nothing.

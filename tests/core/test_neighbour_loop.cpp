@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/cell_index.hpp"
+#include "core/morton.hpp"
 #include "physics/solver_registry.hpp"
 
 namespace wavesph {
@@ -34,9 +35,9 @@ TEST(NeighbourLoop, FindsTheSamePairsAsBruteForce) {
     const double four_h2 = 4 * kH * kH;
     for (std::size_t i = 0; i < s.size(); ++i) {
       std::vector<std::uint32_t> fast, slow;
-      ci.for_each_candidate(i, [&](std::uint32_t j) {
+      ci.for_each_fluid_candidate(i, [&](std::uint32_t j) {
         const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
-        if (j != i && dx * dx + dz * dz < four_h2) fast.push_back(j);
+        if (dx * dx + dz * dz < four_h2) fast.push_back(j);
       });
       for (std::uint32_t j = 0; j < s.size(); ++j) {
         const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
@@ -48,37 +49,105 @@ TEST(NeighbourLoop, FindsTheSamePairsAsBruteForce) {
   }
 }
 
-// The neighbour lists against the cells they are cut from: for every particle, exactly the particles of
-// its 3×3 cells that are closer than one cell side or are not fluid, in cell order (so every pass sums
-// in the order it did over the cells: the same bits). A dense clump makes some lists longer than the
-// initial stride, so they are built again, longer.
-TEST(NeighbourLoop, ListsAreTheCellCandidatesWithinACellSideOrNotFluidInCellOrder) {
+// A fluid block with a dense clump (lists longer than the initial strides, so they are built again,
+// longer) and wall particles of both kinds of list entry.
+Particles clumped_scene() {
   Particles s = random_fluid(1500, 5);
   std::mt19937 rng(8);
   std::uniform_real_distribution<double> clump(0.1, 0.1 + 0.5 * kH), wall(0.0, 0.3);
   for (int k = 0; k < 120; ++k) s.push(Kind::kFluid, clump(rng), clump(rng), 0.1, 1000.0);
-  for (int k = 0; k < 200; ++k) s.push(k % 2 ? Kind::kWall : Kind::kPiston, wall(rng), wall(rng), 0.1, 1000.0);
+  for (int k = 0; k < 200; ++k) {
+    const std::size_t j = s.push(k % 2 ? Kind::kWall : Kind::kPiston, wall(rng), wall(rng), 0.1, 1000.0);
+    s.wall_type[j] = k % 3 == 0 ? 1 : 0;  // some dummy wall particles: kept within a cell side only
+  }
+  return s;
+}
+
+// The neighbour lists against the cells they are cut from: for every particle, the fluid particles of its
+// 3×3 cells closer than one cell side, those of higher index in one list and of lower index in another,
+// and the wall particles (a repulsive one at any distance, another within a cell side) in a third, each
+// in cell order, i itself in none.
+TEST(NeighbourLoop, ListsAreTheCellCandidatesByKindAndIndexInCellOrder) {
+  Particles s = clumped_scene();
   CellIndex ci;
   ci.sort(s, wcsph_grid(0.0, 0.0, 0.3, 0.3, kH));
   const CellGrid& g = ci.grid();
   const double cell2 = g.cell * g.cell;
+  constexpr auto kFluid = static_cast<std::uint8_t>(Kind::kFluid);
   std::size_t longest = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    std::vector<std::uint32_t> list, cells;
-    ci.for_each_candidate(i, [&](std::uint32_t j) { list.push_back(j); });
+    std::vector<std::uint32_t> above, all_fluid, walls, cells_above, cells_below, cells_walls;
+    ci.for_each_fluid_above(i, [&](std::uint32_t j) { above.push_back(j); });
+    ci.for_each_fluid_candidate(i, [&](std::uint32_t j) { all_fluid.push_back(j); });
+    ci.for_each_wall_candidate(i, [&](std::uint32_t j) { walls.push_back(j); });
     const int c = static_cast<int>(ci.cell_of(i)), cx = c % g.nx, cz = c / g.nx;
     for (int jz = std::max(cz - 1, 0); jz <= std::min(cz + 1, g.nz - 1); ++jz) {
       for (int jx = std::max(cx - 1, 0); jx <= std::min(cx + 1, g.nx - 1); ++jx) {
         for (std::uint32_t j = ci.begin(jz * g.nx + jx); j < ci.end(jz * g.nx + jx); ++j) {
           const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
-          if (s.kind[j] != static_cast<std::uint8_t>(Kind::kFluid) || dx * dx + dz * dz < cell2) cells.push_back(j);
+          const bool near = dx * dx + dz * dz < cell2;
+          if (s.kind[j] != kFluid) {
+            if (s.wall_type[j] == 0 || near) cells_walls.push_back(j);
+          } else if (near && j > i) {
+            cells_above.push_back(j);
+          } else if (near && j < i) {
+            cells_below.push_back(j);
+          }
         }
       }
     }
-    ASSERT_EQ(list, cells) << "particle " << i;
-    longest = std::max(longest, list.size());
+    ASSERT_EQ(above, cells_above) << "particle " << i;
+    std::vector<std::uint32_t> both = cells_above;
+    both.insert(both.end(), cells_below.begin(), cells_below.end());
+    ASSERT_EQ(all_fluid, both) << "particle " << i;
+    ASSERT_EQ(walls, cells_walls) << "particle " << i;
+    longest = std::max(longest, all_fluid.size());
   }
   EXPECT_GT(longest, 100u);  // the clump's lists outgrew the initial stride (48 slots)
+}
+
+// The strips of the pass that takes each pair once: consecutive ranges of the sorted particles that cover
+// them all, each holding the particles of its kStripColumns cell columns; and the property the determinism
+// rests on: the particles that two strips of the same parity write to (their own fluid particles and
+// those's fluid neighbours of higher index) are disjoint, so a particle is written to by one strip per parity.
+TEST(NeighbourLoop, StripsOfOneParityWriteToDisjointParticles) {
+  Particles s = clumped_scene();
+  CellIndex ci;
+  ci.sort(s, wcsph_grid(0.0, 0.0, 0.3, 0.3, kH));
+  const CellGrid& g = ci.grid();
+  ASSERT_EQ(ci.num_strips(), static_cast<std::size_t>((g.nx + kStripColumns - 1) / kStripColumns));
+  std::vector<int> strip_of(s.size(), -1);
+  std::uint32_t next = 0;
+  for (std::size_t k = 0; k < ci.num_strips(); ++k) {
+    const CellIndex::IndexRange r = ci.strip(k);
+    ASSERT_EQ(r.begin, next);
+    for (std::uint32_t i = r.begin; i < r.end; ++i) {
+      strip_of[i] = static_cast<int>(k);
+      ASSERT_EQ((ci.cell_of(i) % static_cast<std::uint32_t>(g.nx)) / kStripColumns, k) << "particle " << i;
+    }
+    next = r.end;
+  }
+  ASSERT_EQ(next, s.size());
+  // Who writes to each particle, per parity.
+  std::vector<std::vector<int>> writers(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
+    writers[i].push_back(strip_of[i]);
+    ci.for_each_fluid_above(i, [&](std::uint32_t j) { writers[j].push_back(strip_of[i]); });
+  }
+  std::size_t across = 0;  // pairs whose particles lie in neighbouring strips
+  for (std::size_t j = 0; j < s.size(); ++j) {
+    for (int parity = 0; parity < 2; ++parity) {
+      int writer = -1;
+      for (const int k : writers[j]) {
+        across += k != strip_of[j];
+        if (k % 2 != parity) continue;
+        ASSERT_TRUE(writer == -1 || writer == k) << "particle " << j << " written by strips " << writer << " and " << k;
+        writer = k;
+      }
+    }
+  }
+  EXPECT_GT(across, 100u);  // the property was tested across strips, not only within them
 }
 
 }  // namespace

@@ -93,10 +93,16 @@ TEST(Breakwater, StillWaterIsHydrostaticWithTheWavesPreset) {
   check_still_water("breakwater_still_water_waves", "waves");
 }
 
+// The demonstration's run: to 6.8 s, three impacts after t = 2 s (the first at about 2.9 s, then one every
+// T = 1.3 s). Over a shorter window (2–5.5 s) the separation's test of a steady incident height rode on the
+// run's chaos: H_I of the window's two halves differed by 5–18 % between runs whose CFL number differed by
+// 5e-7 (notes/performance.md); over 2–6.8 s by 0.3–7 %.
+constexpr double kDemoEnd = 6.8;
+
 // The demonstration (cases/breakwater/demo.toml: case 8 in a short flume at dx = 12.5 mm) end to end
 // through `analyze`: no leak, no NaN, and a report whose figures are finite and plausible.
 TEST(Breakwater, DemoCase8RunsThroughAnalyze) {
-  const double t_end = 5.5, t_from = 2.0;  // the first impact comes at about 2.9 s, then one every T = 1.3 s
+  const double t_end = kDemoEnd, t_from = 2.0;
   // Snapshots and checkpoints (every 1 s of simulated time, none by wall-clock time) for
   // DemoResumedFromItsLastButOneCheckpointGivesTheSameBits.
   const Case c = shipped_case("breakwater/demo", {fmt::format("time.end={}", t_end), "output.snapshot_interval=0.5",
@@ -129,8 +135,8 @@ TEST(Breakwater, DemoCase8RunsThroughAnalyze) {
   const double h_structure = r.structure_height();
   EXPECT_GT(h_structure, 0.06);
   EXPECT_LT(h_structure, 0.24);
-  // The caisson reflects a good part of the wave and at most all of it. The window (2 to 5.5 s, 2.7 periods)
-  // is short and the reflection still builds up in it, so K_r is its mean over the window (0.47 on this
+  // The caisson reflects a good part of the wave and at most all of it. The window (2 to 6.8 s, 3.7 periods)
+  // is short and the reflection still builds up in it, so K_r is its mean over the window (0.54 on this
   // build); the 5 % above 1 allows for the fit's error over so few periods.
   ASSERT_TRUE(r.incident);
   EXPECT_EQ(r.separation_gauges, (std::vector<std::string>{"SL1", "SL2"}));
@@ -142,7 +148,7 @@ TEST(Breakwater, DemoCase8RunsThroughAnalyze) {
 }
 
 // The bit-exact restart at CI resolution, with waves on the caisson: the demo run above (one thread)
-// resumed on two threads from its checkpoint at t = 5 s, the waves' fourth impact under way, gives the
+// resumed on two threads from its checkpoint at t = 6 s, between the third and fourth impacts, gives the
 // same bytes in every series, the last snapshot and the picture of the largest force.
 TEST(Breakwater, DemoResumedFromItsLastButOneCheckpointGivesTheSameBits) {
   namespace fs = std::filesystem;
@@ -152,11 +158,11 @@ TEST(Breakwater, DemoResumedFromItsLastButOneCheckpointGivesTheSameBits) {
     fs::copy(straight + "/" + sub, dir + "/" + sub, fs::copy_options::recursive);
   }
   const std::vector<std::string> checkpoints = list_checkpoints(dir);  // newest first
-  ASSERT_EQ(checkpoints.size(), 2u);  // t = 5 s and the end, t = 5.5 s
+  ASSERT_EQ(checkpoints.size(), 2u);  // t = 6 s and the end
   fs::remove(checkpoints.front());
   const RunSummary sum = resume_quiet(dir, 2);
   EXPECT_EQ(sum.threads, 2);
-  EXPECT_NEAR(sum.clock.t, 5.5, 1e-12);
+  EXPECT_NEAR(sum.clock.t, kDemoEnd, 1e-12);
   EXPECT_NE(read_file(dir + "/log.txt").find("resumed from " + checkpoints.back()), std::string::npos);
   expect_same_outputs(straight, dir, 6);  // diagnostics, events, gauges, paddle, caisson force and pressure
 }
