@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/openmp_wait.hpp"
 #include "io/case_file.hpp"
 #include "io/run.hpp"
 
@@ -42,6 +43,7 @@ std::string duration(double s) {
 
 int main(int argc, char** argv) {
   using namespace wavesph;
+  set_openmp_wait_default(argv);  // measure what the program runs with
   std::uint64_t steps = 400;
   double warmup = 0.5;
   std::vector<int> threads{1, 2};

@@ -14,6 +14,7 @@
 #include "analysis/run_analysis.hpp"
 #include "app/demo_case.hpp"
 #include "core/error.hpp"
+#include "core/openmp_wait.hpp"
 #include "io/case_file.hpp"
 #include "io/formulas_report.hpp"
 #include "io/geometry.hpp"
@@ -217,6 +218,7 @@ int cmd_analyze(const std::vector<std::string>& dirs, const std::string& out, do
 
 int main(int argc, char** argv) {
   using namespace wavesph;
+  set_openmp_wait_default(argv);
   CLI::App app{"wavesph: SPH numerical wave flume (2-D WCSPH, OpenMP)"};
   app.set_version_flag("--version", build_id());
   app.require_subcommand(1);
