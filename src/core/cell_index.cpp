@@ -112,8 +112,7 @@ void CellIndex::build_lists(const Particles& s) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
   constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
   const double cell2 = grid_.cell * grid_.cell;
-  fluid_.above.resize(static_cast<std::size_t>(n));
-  fluid_.below.resize(static_cast<std::size_t>(n));
+  fluid_.count.resize(static_cast<std::size_t>(n));
   walls_.count.resize(static_cast<std::size_t>(n));
   for (;;) {
     fluid_.idx.resize(static_cast<std::size_t>(n) * fluid_.stride);
@@ -121,51 +120,56 @@ void CellIndex::build_lists(const Particles& s) {
     std::uint32_t longest_fluid = 0, longest_walls = 0;
 #pragma omp parallel for schedule(dynamic, 256) reduction(max : longest_fluid, longest_walls)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      // The fluid candidates branch-free, in one row of fluid_.stride slots filled from both ends: those of
-      // higher index from the front, those of lower index from the back. Every candidate is written, at
-      // the front or the back, and that end's count advances past it if it is kept; while the two ends
-      // leave a slot between them the writes land there (once they meet, the lists are built again,
-      // longer). The wall candidates, rarer and bunched along the walls, behind a branch.
+      // Branch-free for the fluid: every candidate is written, and the count advances past the kept ones;
+      // the last slot is a spare that takes the writes once a list is full (then the lists are built again,
+      // longer). The wall candidates, rarer and bunched along the walls, behind a branch. A fluid particle
+      // keeps fluid candidates of higher index only: the cells sorted before its own (all their particles
+      // of lower index) are searched for walls alone.
       std::uint32_t* fluid = fluid_.idx.data() + i * fluid_.stride;
       std::uint32_t* wall = walls_.idx.data() + i * walls_.stride;
-      const std::size_t last = fluid_.stride - 1, cap_wall = walls_.stride - 1;
-      std::size_t n_up = 0, n_down = 0, n_wall = 0;
+      const std::size_t cap_fluid = fluid_.stride - 1, cap_wall = walls_.stride - 1;
+      std::size_t n_fluid = 0, n_wall = 0;
       const double x_i = s.x[i], z_i = s.z[i];
       const int c = static_cast<int>(cell_[i]);
       const int cx = c % grid_.nx, cz = c / grid_.nx;
       const int x_first = cx > 0 ? cx - 1 : 0, x_last = cx + 1 < grid_.nx ? cx + 1 : cx;
       const int z_first = cz > 0 ? cz - 1 : 0, z_last = cz + 1 < grid_.nz ? cz + 1 : cz;
+      // A fluid particle keeps j > i, a wall particle every j ≠ i (j ≥ lowest, without i itself).
       const auto self = static_cast<std::uint32_t>(i);
+      const bool is_fluid = s.kind[i] == kFluid;
+      const std::uint32_t lowest = is_fluid ? self + 1 : 0;
+      auto add_wall = [&](std::uint32_t j, double dx, double dz) {
+        // A repulsive wall particle (wall_type 0) acts through its normal distance: kept at any distance.
+        wall[std::min(n_wall, cap_wall)] = j;
+        n_wall += ((s.wall_type[j] == 0) | (dx * dx + dz * dz < cell2)) & (j != self);
+      };
       for (int jz = z_first; jz <= z_last; ++jz) {
         for (int jx = x_first; jx <= x_last; ++jx) {
           const int cj = jz * grid_.nx + jx;
-          for (std::uint32_t j = begin_[cj], e = end_[cj]; j < e; ++j) {
+          std::uint32_t j = begin_[cj];
+          const std::uint32_t e = end_[cj];
+          for (const std::uint32_t below = std::min(e, lowest); j < below; ++j) {  // walls only
+            if (s.kind[j] != kFluid) add_wall(j, x_i - s.x[j], z_i - s.z[j]);
+          }
+          for (; j < e; ++j) {
             const double dx = x_i - s.x[j], dz = z_i - s.z[j];
-            const bool near = dx * dx + dz * dz < cell2;
             if (s.kind[j] != kFluid) {
-              // A repulsive wall particle (wall_type 0) acts through its normal distance: kept at any distance.
-              wall[std::min(n_wall, cap_wall)] = j;
-              n_wall += (s.wall_type[j] == 0) | near;
+              add_wall(j, dx, dz);
               continue;
             }
-            const bool up = j > self;
-            const std::size_t front = std::min(n_up, last), back = last - std::min(n_down, last);
-            fluid[up ? front : back] = j;
-            n_up += near & up;
-            n_down += near & (j < self);
+            fluid[std::min(n_fluid, cap_fluid)] = j;
+            n_fluid += (dx * dx + dz * dz < cell2) & (j != self);
           }
         }
       }
-      fluid_.above[i] = static_cast<std::uint32_t>(n_up);
-      fluid_.below[i] = static_cast<std::uint32_t>(n_down);
+      fluid_.count[i] = static_cast<std::uint32_t>(n_fluid);
       walls_.count[i] = static_cast<std::uint32_t>(n_wall);
-      longest_fluid = std::max(longest_fluid, static_cast<std::uint32_t>(n_up + n_down));
+      longest_fluid = std::max(longest_fluid, static_cast<std::uint32_t>(n_fluid));
       longest_walls = std::max(longest_walls, static_cast<std::uint32_t>(n_wall));
     }
-    // Valid if a slot was left between the ends (fluid) or the spare slot was not needed (walls).
     const bool fluid_full = longest_fluid > fluid_.stride - 1, walls_full = longest_walls > walls_.stride - 1;
     // Denser than ever before: longer lists, built again.
-    if (fluid_full) fluid_.stride = longest_fluid + 17;
+    if (fluid_full) fluid_.stride = longest_fluid + 9;
     if (walls_full) walls_.stride = longest_walls + 9;
     if (!fluid_full && !walls_full) break;
   }

@@ -53,24 +53,16 @@ class CellIndex {
   std::uint32_t begin(int c) const { return begin_[c]; }
   std::uint32_t end(int c) const { return end_[c]; }
 
-  // Particle i's candidate neighbours come in three lists, cut from the 3×3 cells around i's cell and
-  // each in cell order: the fluid particles of higher index and those of lower index that are closer than
-  // one cell side, and the wall particles (a repulsive wall particle at any distance, since it acts through
-  // its normal distance, the others within one cell side). i itself is in none. A pass that sums over every
-  // neighbour walks the fluid lists (higher, then lower) and the wall list; a pass that takes each fluid
-  // pair once walks the higher list only.
-  template <class F>
-  void for_each_fluid_above(std::size_t i, F&& f) const {
-    const std::uint32_t* row = fluid_.first(i);
-    for (const std::uint32_t *j = row, *e = row + fluid_.above[i]; j < e; ++j) f(*j);
-  }
+  // Particle i's candidate neighbours come in two lists cut from the 3×3 cells around i's cell, each in
+  // cell order, i itself in neither: its fluid candidates closer than one cell side — for a fluid
+  // particle only those of higher index, since every pass over the fluid takes each fluid pair once, from
+  // its particle of lower index (core/pair_loop.hpp); for a wall particle all of them — and its wall
+  // candidates (a repulsive wall particle at any distance, since it acts through its normal distance, the
+  // others within one cell side).
   template <class F>
   void for_each_fluid_candidate(std::size_t i, F&& f) const {
-    // The higher from the front of the row, then the lower from its back (in cell order), with one call
-    // site of f (the pair terms stay inlined: notes/performance.md).
     const std::uint32_t* row = fluid_.first(i);
-    const std::size_t n_up = fluid_.above[i], n = n_up + fluid_.below[i], last = fluid_.stride - 1;
-    for (std::size_t k = 0; k < n; ++k) f(row[k < n_up ? k : last - (k - n_up)]);
+    for (const std::uint32_t *j = row, *e = row + fluid_.count[i]; j < e; ++j) f(*j);
   }
   template <class F>
   void for_each_wall_candidate(std::size_t i, F&& f) const {
@@ -78,7 +70,7 @@ class CellIndex {
     for (const std::uint32_t *j = row, *e = row + walls_.count[i]; j < e; ++j) f(*j);
   }
 
-  // The strips of a pass that takes each fluid pair once (for_each_fluid_above) and writes to both
+  // The strips of a pass that takes each fluid pair once (for_each_fluid_candidate) and writes to both
   // particles of a pair: the cell columns in strips of kStripColumns (core/morton.hpp), numbered along x,
   // each a contiguous range of the sorted particles. The fluid neighbours of higher index of a particle
   // in strip k lie in strip k or k + 1, so the particles that two strips of the same parity write to are
@@ -98,26 +90,19 @@ class CellIndex {
   CellGrid grid_;
   std::vector<std::uint32_t> cell_;         // linear cell index of each (sorted) particle
   std::vector<std::uint32_t> begin_, end_;  // particle range of each cell
-  // Neighbour lists, built by every sort (the three lists above): the candidates closer than one cell
+  // Neighbour lists, built by every sort (the two lists above): the candidates closer than one cell
   // side are every pair within 2h at both force evaluations of a step, 2h + skin, as the solver re-sorts
   // when a particle would move more than half the skin before the second; after the corrector's full step
   // that no longer holds, so between steps search the cells, as free_surface.hpp does. The passes skip
   // the two thirds of the cells' particles beyond the support, whose unpredictable rejection dominated
   // them once the particles leave the initial lattice (notes/performance.md). Fixed stride per list.
-  struct FluidLists {  // the higher at the front of each particle's row, the lower at its back
-    std::vector<std::uint32_t> idx;
-    std::vector<std::uint32_t> above, below;  // entries of each list
-    std::size_t stride = 48;
-    const std::uint32_t* first(std::size_t i) const { return idx.data() + i * stride; }
-  };
-  struct WallList {
+  struct CandidateList {
     std::vector<std::uint32_t> idx;
     std::vector<std::uint32_t> count;  // entries of each particle's list
-    std::size_t stride = 16;
+    std::size_t stride = 0;
     const std::uint32_t* first(std::size_t i) const { return idx.data() + i * stride; }
   };
-  FluidLists fluid_;
-  WallList walls_;
+  CandidateList fluid_{{}, {}, 32}, walls_{{}, {}, 16};
   void build_strips();
   std::vector<std::uint32_t> strip_begin_;  // the first particle of each strip, and the end
   std::vector<std::uint64_t> keys_;

@@ -31,32 +31,22 @@ inline double squared_distance(double dx, double dz) {
 #endif
 }
 
-// Whether a pass sums over the particle itself (the Shepard filter's Σ_b m_b W_ab does).
-enum class WithSelf : bool { kNo = false, kYes = true };
-// Which fluid neighbours a pass visits: all of them, or those of higher index only (a pass that takes
-// each fluid pair once and writes to both of its particles: CellIndex's strips).
-enum class FluidPairs : bool { kAll = false, kAbove = true };
-
-// Calls on_fluid(pair) for each fluid neighbour j of particle i with |r_ij|² < four_h2 (i itself first, with
-// kWithSelf; only j > i with kAbove), then on_wall(pair) for each wall particle among i's candidates at any
-// distance (a repulsive wall acts through its normal distance; a pass that wants a cut-off tests pair.r2
-// itself), in the order of i's neighbour lists, so that every pass sums in the same order. Each functor is
-// called from one place: with two call sites GCC stops inlining the pair terms (notes/performance.md).
-template <WithSelf kWithSelf = WithSelf::kNo, FluidPairs kPairs = FluidPairs::kAll, class OnFluid, class OnWall>
+// Calls on_fluid(pair) for each fluid neighbour j of particle i with |r_ij|² < four_h2 — for a fluid
+// particle those of higher index (a pass over the fluid takes each fluid pair once and adds to both
+// particles: for_each_fluid_particle_by_strips), for a wall particle all of them — then on_wall(pair) for
+// each wall particle among i's candidates at any distance (a repulsive wall acts through its normal
+// distance; a pass that wants a cut-off tests pair.r2 itself), in the order of i's neighbour lists, so
+// that every pass sums in the same order. Each functor is called from one place: with two call sites GCC
+// stops inlining the pair terms (notes/performance.md).
+template <class OnFluid, class OnWall>
 inline void for_each_pair(const Particles& s, const CellIndex& cells, std::size_t i, double four_h2,
                           OnFluid&& on_fluid, OnWall&& on_wall) {
   const double x_i = s.x[i], z_i = s.z[i];
-  if constexpr (kWithSelf == WithSelf::kYes) on_fluid(Pair{static_cast<std::uint32_t>(i), 0.0, 0.0, 0.0});
-  auto fluid = [&](std::uint32_t j) {
+  cells.for_each_fluid_candidate(i, [&](std::uint32_t j) {
     const double dx = x_i - s.x[j], dz = z_i - s.z[j];
     const double r2 = squared_distance(dx, dz);
     if (r2 < four_h2) on_fluid(Pair{j, dx, dz, r2});
-  };
-  if constexpr (kPairs == FluidPairs::kAbove) {
-    cells.for_each_fluid_above(i, fluid);
-  } else {
-    cells.for_each_fluid_candidate(i, fluid);
-  }
+  });
   cells.for_each_wall_candidate(i, [&](std::uint32_t j) {
     const double dx = x_i - s.x[j], dz = z_i - s.z[j];
     on_wall(Pair{j, dx, dz, squared_distance(dx, dz)});
@@ -65,7 +55,7 @@ inline void for_each_pair(const Particles& s, const CellIndex& cells, std::size_
 
 // Calls on_particle(i) for every fluid particle i, strip by strip: the even strips in parallel, each in
 // increasing index, then the odd ones (CellIndex::strip). A pass that takes each fluid pair once, from its
-// particle of lower index (FluidPairs::kAbove), and adds to both particles' sums, sums each particle's
+// particle of lower index (for_each_pair), and adds to both particles' sums, sums each particle's
 // contributions in an order that depends on the particles alone: the same bits for any number of threads.
 template <class OnParticle>
 inline void for_each_fluid_particle_by_strips(const Particles& s, const CellIndex& cells, OnParticle&& on_particle) {

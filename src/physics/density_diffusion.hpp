@@ -76,29 +76,41 @@ class DensityDiffusion {
     if (!renormalised_) return;
     grad_x_.resize(s.size());
     grad_z_.resize(s.size());
+    // L_a⁻¹ and the raw gradient sum, each fluid pair once: r_ab ⊗ r_ab F_ab and (ρ'_b − ρ'_a) F_ab r_ab
+    // are even in the pair, added to a weighted by V_b and to b by V_a, strip by strip (the same bits for
+    // any number of threads).
+    std::vector<Moments>& sums = moments_;
+    sums.assign(s.size(), Moments{});
     const double four_h2 = 4.0 * kernel.h() * kernel.h();
-#pragma omp parallel for schedule(dynamic, 256)
+    for_each_fluid_particle_by_strips(s, cells, [&](std::uint32_t i) {
+      Moments a;
+      const double rho_i = rho_dyn_[i], vol_i = s.vol[i];
+      for_each_pair(
+          s, cells, i, four_h2,
+          [&](const Pair& q) {
+            const double f = kernel.f(std::sqrt(q.r2));  // ∇_a W_ab = F_ab r_ab
+            const double xx = f * q.dx * q.dx, xz = f * q.dx * q.dz, zz = f * q.dz * q.dz;
+            const double d = (rho_dyn_[q.j] - rho_i) * f;
+            a.add(s.vol[q.j], xx, xz, zz, d * q.dx, d * q.dz);
+            sums[q.j].add(vol_i, xx, xz, zz, d * q.dx, d * q.dz);
+          },
+          kNoWallTerm);
+      Moments& own = sums[i];
+      own.m_xx += a.m_xx;
+      own.m_xz += a.m_xz;
+      own.m_zz += a.m_zz;
+      own.g_x += a.g_x;
+      own.g_z += a.g_z;
+    });
+#pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       grad_x_[i] = grad_z_[i] = 0.0;
       if (s.kind[i] != kFluid) continue;
-      double m_xx = 0, m_xz = 0, m_zz = 0, g_x = 0, g_z = 0;  // L_a⁻¹ and the raw gradient sum
-      const double rho_i = rho_dyn_[i];
-      for_each_pair(
-          s, cells, static_cast<std::size_t>(i), four_h2,
-          [&](const Pair& q) {
-            const double vf = s.vol[q.j] * kernel.f(std::sqrt(q.r2));  // V_b F_ab, ∇_a W_ab = F_ab r_ab
-            m_xx -= vf * q.dx * q.dx;  // r_ba ⊗ ∇_a W_ab = −F r_ab ⊗ r_ab
-            m_xz -= vf * q.dx * q.dz;
-            m_zz -= vf * q.dz * q.dz;
-            const double d = (rho_dyn_[q.j] - rho_i) * vf;
-            g_x += d * q.dx;
-            g_z += d * q.dz;
-          },
-          kNoWallTerm);
-      const double det = m_xx * m_zz - m_xz * m_xz;
+      const Moments& m = sums[i];
+      const double det = m.m_xx * m.m_zz - m.m_xz * m.m_xz;
       if (det <= kMinDet) continue;
-      grad_x_[i] = (m_zz * g_x - m_xz * g_z) / det;
-      grad_z_[i] = (m_xx * g_z - m_xz * g_x) / det;
+      grad_x_[i] = (m.m_zz * m.g_x - m.m_xz * m.g_z) / det;
+      grad_z_[i] = (m.m_xx * m.g_z - m.m_xz * m.g_x) / det;
     }
   }
 
@@ -121,6 +133,18 @@ class DensityDiffusion {
   // Of the current evaluation (scratch: they hold no state).
   std::vector<double> rho_dyn_;          // ρ'_a [kg/m³]
   std::vector<double> grad_x_, grad_z_;  // ⟨∇ρ'⟩_a [kg/m⁴]
+  // L_a⁻¹ and the raw gradient sum of each particle, while ⟨∇ρ'⟩ is computed.
+  struct Moments {
+    double m_xx = 0, m_xz = 0, m_zz = 0, g_x = 0, g_z = 0;
+    void add(double v, double xx, double xz, double zz, double gx, double gz) {
+      m_xx -= v * xx;  // r_ba ⊗ ∇_a W_ab = −F r_ab ⊗ r_ab
+      m_xz -= v * xz;
+      m_zz -= v * zz;
+      g_x += v * gx;
+      g_z += v * gz;
+    }
+  };
+  std::vector<Moments> moments_;
 };
 
 }  // namespace wavesph

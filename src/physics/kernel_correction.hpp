@@ -63,7 +63,7 @@ class KernelCorrection {
       if (s.x[i] < x_min - two_h) return;
       const double vol_i = s.m[i] / s.rho[i];
       Moment a;
-      for_each_pair<WithSelf::kNo, FluidPairs::kAbove>(
+      for_each_pair(
           s, cells, i, four_h2,
           [&](const Pair& q) {
             const double f = -kernel.f(std::sqrt(q.r2));

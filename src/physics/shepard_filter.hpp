@@ -17,28 +17,53 @@
 
 namespace wavesph {
 
-// rho_new is scratch (it ends holding the densities before the filter).
+// rho_new is scratch (it ends holding the densities before the filter). Each fluid pair once, its m W_ab
+// and W_ab/ρ shares added to both particles strip by strip (for_each_fluid_particle_by_strips: the same
+// bits for any number of threads).
+struct ShepardSums {
+  double num = 0, den = 0;  // Σ_b m_b W_ab [kg/m²], Σ_b (m_b/ρ_b) W_ab [-]
+};
+
 template <class Kernel>
 void shepard_filter(Particles& s, const CellIndex& cells, const Kernel& kernel, const ShepardParams& region,
                     std::vector<double>& rho_new) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
   const double four_h2 = 4.0 * kernel.h() * kernel.h();
-  rho_new.resize(s.size());
   constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::ptrdiff_t i = 0; i < n; ++i) {
-    rho_new[i] = s.rho[i];
-    if (s.kind[i] != kFluid || !region.contains(s.x[i], s.z[i])) continue;
-    double num = 0, den = 0;
-    for_each_pair<WithSelf::kYes>(
-        s, cells, static_cast<std::size_t>(i), four_h2,
+  std::vector<ShepardSums> sums(s.size());
+  auto inside = [&](std::size_t i) { return region.contains(s.x[i], s.z[i]); };
+  const double w0 = kernel.w(0.0), two_h = 2.0 * kernel.h();
+  for_each_fluid_particle_by_strips(s, cells, [&](std::uint32_t i) {
+    if (!region.near(s.x[i], s.z[i], two_h)) return;  // neither it nor a neighbour is filtered
+    const bool in_i = inside(i);
+    const double m_i = s.m[i], inv_rho_i = 1.0 / s.rho[i];
+    ShepardSums a;
+    a.num = m_i * w0;  // a itself
+    a.den = m_i * w0 * inv_rho_i;
+    for_each_pair(
+        s, cells, i, four_h2,
         [&](const Pair& q) {
-          const double w = s.m[q.j] * kernel.w(std::sqrt(q.r2));
-          num += w;
-          den += w / s.rho[q.j];
+          const double w = kernel.w(std::sqrt(q.r2));
+          const double m_j = s.m[q.j];
+          a.num += m_j * w;
+          a.den += m_j * w / s.rho[q.j];
+          if (inside(q.j)) {
+            ShepardSums& b = sums[q.j];
+            b.num += m_i * w;
+            b.den += m_i * w * inv_rho_i;
+          }
         },
         kNoWallTerm);
-    rho_new[i] = num / den;
+    if (in_i) {
+      sums[i].num += a.num;
+      sums[i].den += a.den;
+    }
+  });
+  rho_new.resize(s.size());
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    const bool filtered = s.kind[i] == kFluid && inside(static_cast<std::size_t>(i));
+    rho_new[i] = filtered ? sums[i].num / sums[i].den : s.rho[i];
   }
   s.rho.swap(rho_new);
 }

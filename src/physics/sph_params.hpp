@@ -11,6 +11,10 @@ struct ShepardParams {
   double x_min = -std::numeric_limits<double>::infinity(), x_max = std::numeric_limits<double>::infinity();
   double z_min = -std::numeric_limits<double>::infinity(), z_max = std::numeric_limits<double>::infinity();
   bool contains(double x, double z) const { return x >= x_min && x <= x_max && z >= z_min && z <= z_max; }
+  // Whether (x, z) is within `reach` of the region (a particle with a neighbour inside it).
+  bool near(double x, double z, double reach) const {
+    return x >= x_min - reach && x <= x_max + reach && z >= z_min - reach && z <= z_max + reach;
+  }
 };
 
 struct SphParams {

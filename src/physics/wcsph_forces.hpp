@@ -146,7 +146,7 @@ class WcsphForces {
     const typename Viscosity::Own own = visc_.begin(s, i);
     PairSums sums;
     typename Viscosity::Sums v;
-    for_each_pair<WithSelf::kNo, FluidPairs::kAbove>(
+    for_each_pair(
         s, cells, i, four_h2,
         [&](const Pair& q) {
           ParticleSums& b = sums_[q.j];

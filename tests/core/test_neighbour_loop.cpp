@@ -27,24 +27,30 @@ Particles random_fluid(std::size_t n, unsigned seed) {
   return s;
 }
 
+// Every pair within 2h once: from its particle of lower index.
 TEST(NeighbourLoop, FindsTheSamePairsAsBruteForce) {
   for (unsigned seed : {1u, 2u, 3u}) {
     Particles s = random_fluid(1500, seed);
     CellIndex ci;
     ci.sort(s, wcsph_grid(0.0, 0.0, 0.3, 0.3, kH));
     const double four_h2 = 4 * kH * kH;
+    std::vector<std::vector<std::uint32_t>> fast(s.size()), slow(s.size());
     for (std::size_t i = 0; i < s.size(); ++i) {
-      std::vector<std::uint32_t> fast, slow;
       ci.for_each_fluid_candidate(i, [&](std::uint32_t j) {
         const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
-        if (dx * dx + dz * dz < four_h2) fast.push_back(j);
+        if (dx * dx + dz * dz < four_h2) {
+          fast[i].push_back(j);
+          fast[j].push_back(static_cast<std::uint32_t>(i));
+        }
       });
       for (std::uint32_t j = 0; j < s.size(); ++j) {
         const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
-        if (j != i && dx * dx + dz * dz < four_h2) slow.push_back(j);
+        if (j != i && dx * dx + dz * dz < four_h2) slow[i].push_back(j);
       }
-      std::sort(fast.begin(), fast.end());
-      ASSERT_EQ(fast, slow) << "particle " << i << " seed " << seed;
+    }
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      std::sort(fast[i].begin(), fast[i].end());
+      ASSERT_EQ(fast[i], slow[i]) << "particle " << i << " seed " << seed;
     }
   }
 }
@@ -64,9 +70,9 @@ Particles clumped_scene() {
 }
 
 // The neighbour lists against the cells they are cut from: for every particle, the fluid particles of its
-// 3×3 cells closer than one cell side, those of higher index in one list and of lower index in another,
-// and the wall particles (a repulsive one at any distance, another within a cell side) in a third, each
-// in cell order, i itself in none.
+// 3×3 cells closer than one cell side (of higher index for a fluid particle, all for a wall particle) in
+// one list, and the wall particles (a repulsive one at any distance, another within a cell side) in
+// another, each in cell order, i itself in neither.
 TEST(NeighbourLoop, ListsAreTheCellCandidatesByKindAndIndexInCellOrder) {
   Particles s = clumped_scene();
   CellIndex ci;
@@ -74,36 +80,34 @@ TEST(NeighbourLoop, ListsAreTheCellCandidatesByKindAndIndexInCellOrder) {
   const CellGrid& g = ci.grid();
   const double cell2 = g.cell * g.cell;
   constexpr auto kFluid = static_cast<std::uint8_t>(Kind::kFluid);
-  std::size_t longest = 0;
+  std::size_t longest = 0, wall_lists = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    std::vector<std::uint32_t> above, all_fluid, walls, cells_above, cells_below, cells_walls;
-    ci.for_each_fluid_above(i, [&](std::uint32_t j) { above.push_back(j); });
-    ci.for_each_fluid_candidate(i, [&](std::uint32_t j) { all_fluid.push_back(j); });
+    std::vector<std::uint32_t> fluid, walls, cells_fluid, cells_walls;
+    ci.for_each_fluid_candidate(i, [&](std::uint32_t j) { fluid.push_back(j); });
     ci.for_each_wall_candidate(i, [&](std::uint32_t j) { walls.push_back(j); });
+    const bool is_fluid = s.kind[i] == kFluid;
     const int c = static_cast<int>(ci.cell_of(i)), cx = c % g.nx, cz = c / g.nx;
     for (int jz = std::max(cz - 1, 0); jz <= std::min(cz + 1, g.nz - 1); ++jz) {
       for (int jx = std::max(cx - 1, 0); jx <= std::min(cx + 1, g.nx - 1); ++jx) {
         for (std::uint32_t j = ci.begin(jz * g.nx + jx); j < ci.end(jz * g.nx + jx); ++j) {
+          if (j == i) continue;
           const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
           const bool near = dx * dx + dz * dz < cell2;
           if (s.kind[j] != kFluid) {
             if (s.wall_type[j] == 0 || near) cells_walls.push_back(j);
-          } else if (near && j > i) {
-            cells_above.push_back(j);
-          } else if (near && j < i) {
-            cells_below.push_back(j);
+          } else if (near && (j > i || !is_fluid)) {
+            cells_fluid.push_back(j);
           }
         }
       }
     }
-    ASSERT_EQ(above, cells_above) << "particle " << i;
-    std::vector<std::uint32_t> both = cells_above;
-    both.insert(both.end(), cells_below.begin(), cells_below.end());
-    ASSERT_EQ(all_fluid, both) << "particle " << i;
+    ASSERT_EQ(fluid, cells_fluid) << "particle " << i;
     ASSERT_EQ(walls, cells_walls) << "particle " << i;
-    longest = std::max(longest, all_fluid.size());
+    longest = std::max(longest, fluid.size());
+    wall_lists += !is_fluid && !fluid.empty();
   }
-  EXPECT_GT(longest, 100u);  // the clump's lists outgrew the initial stride (48 slots)
+  EXPECT_GT(longest, 60u);     // the clump's lists outgrew the initial stride (32 slots)
+  EXPECT_GT(wall_lists, 50u);  // wall particles with fluid around them
 }
 
 // The strips of the pass that takes each pair once: consecutive ranges of the sorted particles that cover
@@ -133,7 +137,7 @@ TEST(NeighbourLoop, StripsOfOneParityWriteToDisjointParticles) {
   for (std::size_t i = 0; i < s.size(); ++i) {
     if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
     writers[i].push_back(strip_of[i]);
-    ci.for_each_fluid_above(i, [&](std::uint32_t j) { writers[j].push_back(strip_of[i]); });
+    ci.for_each_fluid_candidate(i, [&](std::uint32_t j) { writers[j].push_back(strip_of[i]); });
   }
   std::size_t across = 0;  // pairs whose particles lie in neighbouring strips
   for (std::size_t j = 0; j < s.size(); ++j) {
