@@ -16,6 +16,7 @@ The wall time is the run's own (log.txt, the time loop with its output), on the 
 Writes OUT/runtime_error.csv (error_pct: the first panel's error, second_error_pct the second's) and, with --notes, notes/runtime_error.csv and notes/runtime_error.png.
 
 Usage: scripts/runtime_error.py [OUT=runs/runtime_error] [--threads N=2] [--notes]"""
+import argparse
 import csv
 import glob
 import os
@@ -150,15 +151,13 @@ def plot(points, path):
 
 
 def main():
-    args = [a for a in sys.argv[1:] if not a.startswith("--")]
-    if "-h" in sys.argv or "--help" in sys.argv:
-        print(__doc__)
-        return
-    threads = 2
-    if "--threads" in sys.argv:
-        threads = int(sys.argv[sys.argv.index("--threads") + 1])
-        args = [a for a in args if a != str(threads)]
-    out = args[0] if args else os.path.join(ROOT, "runs", "runtime_error")
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("out", nargs="?", default=os.path.join(ROOT, "runs", "runtime_error"),
+                        help="directory of the runs and the CSV (default runs/runtime_error)")
+    parser.add_argument("--threads", type=int, default=2, help="threads of each run (default 2)")
+    parser.add_argument("--notes", action="store_true", help="also write notes/runtime_error.{csv,png}")
+    opt = parser.parse_args()
+    out, threads = opt.out, opt.threads
     os.makedirs(out, exist_ok=True)
     subprocess.run([os.path.join(HERE, "build.sh")], check=True, stdout=subprocess.DEVNULL)
     points = []
@@ -169,7 +168,7 @@ def main():
                 p = point(out, resolution, integrator, cfl, threads)
                 print(", ".join(f"{k} {p[k]}" for k in FIELDS), flush=True)
                 points.append(p)
-    targets = [out] + ([os.path.join(ROOT, "notes")] if "--notes" in sys.argv else [])
+    targets = [out] + ([os.path.join(ROOT, "notes")] if opt.notes else [])
     for d in targets:
         with open(os.path.join(d, "runtime_error.csv"), "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=FIELDS)

@@ -17,27 +17,33 @@
 
 namespace wavesph {
 
-// rho_new is scratch (it ends holding the densities before the filter). Each fluid pair once, its m W_ab
-// and W_ab/ρ shares added to both particles strip by strip (for_each_fluid_particle_by_strips: the same
-// bits for any number of threads).
-struct ShepardSums {
-  double num = 0, den = 0;  // Σ_b m_b W_ab [kg/m²], Σ_b (m_b/ρ_b) W_ab [-]
+// The filter's scratch, kept by its caller between passes: the sums of each particle, and the new
+// densities (which end holding the densities before the filter).
+struct ShepardScratch {
+  struct Sums {
+    double num = 0, den = 0;  // Σ_b m_b W_ab [kg/m²], Σ_b (m_b/ρ_b) W_ab [-]
+  };
+  std::vector<Sums> sums;
+  std::vector<double> rho;
 };
 
+// Each fluid pair once, its m W_ab and W_ab/ρ shares added to both particles strip by strip
+// (for_each_fluid_particle_by_strips: the same bits for any number of threads).
 template <class Kernel>
 void shepard_filter(Particles& s, const CellIndex& cells, const Kernel& kernel, const ShepardParams& region,
-                    std::vector<double>& rho_new) {
+                    ShepardScratch& scratch) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
   const double four_h2 = 4.0 * kernel.h() * kernel.h();
   constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
-  std::vector<ShepardSums> sums(s.size());
+  std::vector<ShepardScratch::Sums>& sums = scratch.sums;
+  sums.assign(s.size(), {});
   auto inside = [&](std::size_t i) { return region.contains(s.x[i], s.z[i]); };
   const double w0 = kernel.w(0.0), two_h = 2.0 * kernel.h();
   for_each_fluid_particle_by_strips(s, cells, [&](std::uint32_t i) {
     if (!region.near(s.x[i], s.z[i], two_h)) return;  // neither it nor a neighbour is filtered
     const bool in_i = inside(i);
     const double m_i = s.m[i], inv_rho_i = 1.0 / s.rho[i];
-    ShepardSums a;
+    ShepardScratch::Sums a;
     a.num = m_i * w0;  // a itself
     a.den = m_i * w0 * inv_rho_i;
     for_each_pair(
@@ -48,7 +54,7 @@ void shepard_filter(Particles& s, const CellIndex& cells, const Kernel& kernel, 
           a.num += m_j * w;
           a.den += m_j * w / s.rho[q.j];
           if (inside(q.j)) {
-            ShepardSums& b = sums[q.j];
+            ShepardScratch::Sums& b = sums[q.j];
             b.num += m_i * w;
             b.den += m_i * w * inv_rho_i;
           }
@@ -59,6 +65,7 @@ void shepard_filter(Particles& s, const CellIndex& cells, const Kernel& kernel, 
       sums[i].den += a.den;
     }
   });
+  std::vector<double>& rho_new = scratch.rho;
   rho_new.resize(s.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {

@@ -211,9 +211,8 @@ class WcsphForces {
     t.b.mu_max = std::max(t.b.mu_max, mu);
   }
 
-  // A fluid particle's sums of one evaluation: its pairs' and its viscosity model's. Each in cache lines of
-  // its own: the strips of one parity write to neighbouring particles from different threads.
-  struct alignas(64) ParticleSums {
+  // A fluid particle's sums of one evaluation: its pairs' and its viscosity model's.
+  struct ParticleSums {
     PairSums p;
     [[no_unique_address]] typename Viscosity::Sums v;
   };

@@ -81,7 +81,7 @@ class WcsphSolver final : public Stepper {
     sort(clock);
     if (prm_.shepard.period > 0 && clock.step > 0 && clock.step % prm_.shepard.period == 0) {
       PhaseTimer filter(times.filter);
-      shepard_filter(s_, cells_, forces_.kernel(), prm_.shepard, rho_buf_);
+      shepard_filter(s_, cells_, forces_.kernel(), prm_.shepard, shepard_buf_);
     }
     if (piston_) start_piston(clock);
     const ForceResult first = evaluate(clock);
@@ -196,7 +196,7 @@ class WcsphSolver final : public Stepper {
   WcsphForces<Kernel, Viscosity, kXsph, kKgc> forces_;
   CellGrid grid_;
   CellIndex cells_;
-  std::vector<double> rho_buf_;
+  ShepardScratch shepard_buf_;
   std::optional<Piston> piston_;
   Clock pending_;  // particles removed by the constructor's sort, counted at the next step
   mutable std::vector<GaugeNeighbour> gauge_buf_;  // scratch of surface_level

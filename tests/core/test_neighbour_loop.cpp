@@ -113,7 +113,7 @@ TEST(NeighbourLoop, ListsAreTheCellCandidatesByKindAndIndexInCellOrder) {
 // The strips of the pass that takes each pair once: consecutive ranges of the sorted particles that cover
 // them all, each holding the particles of its kStripColumns cell columns; and the property the determinism
 // rests on: the particles that two strips of the same parity write to (their own fluid particles and
-// those's fluid neighbours of higher index) are disjoint, so a particle is written to by one strip per parity.
+// their fluid neighbours of higher index) are disjoint, so a particle is written to by one strip per parity.
 TEST(NeighbourLoop, StripsOfOneParityWriteToDisjointParticles) {
   Particles s = clumped_scene();
   CellIndex ci;
@@ -139,12 +139,12 @@ TEST(NeighbourLoop, StripsOfOneParityWriteToDisjointParticles) {
     writers[i].push_back(strip_of[i]);
     ci.for_each_fluid_candidate(i, [&](std::uint32_t j) { writers[j].push_back(strip_of[i]); });
   }
-  std::size_t across = 0;  // pairs whose particles lie in neighbouring strips
+  std::size_t across = 0;  // writes from a neighbouring strip
   for (std::size_t j = 0; j < s.size(); ++j) {
+    for (const int k : writers[j]) across += k != strip_of[j];
     for (int parity = 0; parity < 2; ++parity) {
       int writer = -1;
       for (const int k : writers[j]) {
-        across += k != strip_of[j];
         if (k % 2 != parity) continue;
         ASSERT_TRUE(writer == -1 || writer == k) << "particle " << j << " written by strips " << writer << " and " << k;
         writer = k;

@@ -29,7 +29,7 @@ TEST(ShepardFilter, KeepsUniformDensitySmoothsNoiseInsideTheRegionOnly) {
   }
   CellIndex ci;
   ci.sort(s, wcsph_grid(0.0, 0.0, 0.3, 0.3, prm.h));
-  std::vector<double> buf;
+  ShepardScratch buf;
   shepard_filter(s, ci, kernel, prm.shepard, buf);
   for (double r : s.rho) ASSERT_NEAR(r, 1000.0, 1e-9);
   for (double& r : s.rho) r += noise(rng);
