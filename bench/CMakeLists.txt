@@ -6,5 +6,5 @@ target_link_libraries(wavesph_micro_bench PRIVATE wavesph_io benchmark::benchmar
 
 # Throughput harness: particle-steps per second of whole cases on 1 and 2 threads, in one run.
 add_executable(wavesph_throughput throughput.cpp)
-target_link_libraries(wavesph_throughput PRIVATE wavesph_io)
+target_link_libraries(wavesph_throughput PRIVATE wavesph_run)
 target_compile_definitions(wavesph_throughput PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -15,7 +15,7 @@
 
 #include "core/openmp_wait.hpp"
 #include "io/case_file.hpp"
-#include "io/run.hpp"
+#include "run/run.hpp"
 
 namespace {
 

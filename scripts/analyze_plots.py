@@ -4,10 +4,12 @@ the executable); run it by hand to redraw the plots of existing reports.
 
 Usage: analyze_plots.py DIR... [--sweep OUT]
 
-For each run directory DIR (after `wavesph analyze DIR`), into DIR/report/:
+For each run directory DIR (after `wavesph analyze DIR`), into DIR/report/ (those of the series the run has:
+a run without a caisson has no force plots):
   force.png             the caisson force, raw and filtered, with F1 and F2 of every wave marked, and a
                         close-up of the waves around the largest F1
   gauges.png            the free-surface elevation at each gauge
+  pressure_probes.png   the pressure at each pressure probe
   pressure_F1.png       the pressure profile P_e(z) on the caisson face at the instant of every F1
   impact_particles.png  the particles near the caisson coloured by pressure, in the snapshot nearest the
                         largest F1 (needs h5py and snapshots; the run writes snapshots/max_force.h5 at
@@ -73,6 +75,8 @@ def mark_peaks(ax, waves, t_from):
 
 
 def plot_force(run, s, out):
+    if s["force"] is None:
+        return
     force = read_csv(os.path.join(run, "report", "force.csv"))
     waves = read_csv(os.path.join(run, "report", "waves.csv"))
     t_from, T = s["method"]["t_from"], s["wave"]["period"]
@@ -119,10 +123,36 @@ def plot_gauges(run, s, out):
         label = name if h.get("H_mean") is None else f"{name}: H = {h['H_mean']:.4f} m ({h['count']} waves)"
         ax.set_ylabel("η [m]")
         ax.text(0.01, 0.9, label, transform=ax.transAxes, va="top", fontsize=9)
-        ax.axvline(s["method"]["t_from"], color="k", lw=0.8, ls=":")
+        if s["wave"] is not None:
+            ax.axvline(s["method"]["t_from"], color="k", lw=0.8, ls=":")
     axes[-1, 0].set_xlabel("t [s]")
-    axes[0, 0].set_title(f"{s['run']['name']}: free surface at the gauges (target H = {s['wave']['height']:g} m)")
+    target = f" (target H = {s['wave']['height']:g} m)" if s["wave"] is not None else f" (η = z_s − d, d = {s['fluid']['depth']:g} m)"
+    axes[0, 0].set_title(f"{s['run']['name']}: free surface at the gauges{target}")
     save(fig, out, "gauges.png")
+
+
+def plot_pressure_probes(run, s, out):
+    p = optional_csv(os.path.join(run, "series", "pressure_probes.csv"))
+    if p is None:
+        return
+    peaks = {x["name"]: x for x in s["pressure_probes"]}
+    names = [n for n in p if n != "t"]
+    rho_g_d = s["fluid"]["rho0"] * s["fluid"]["gravity"] * s["fluid"]["depth"]
+    fig, axes = plt.subplots(len(names), 1, figsize=(12, 1.9 * len(names) + 0.6), sharex=True, squeeze=False)
+    for ax, name in zip(axes[:, 0], names):
+        ax.plot(p["t"], p[name], lw=0.8)
+        k = peaks.get(name)
+        if k:
+            ax.plot([k["t_max"]], [k["p_max"]], "v", color="tab:red", ms=6)
+            label = (f"{name} at (x, z) = ({k['x']:g}, {k['z']:g}) m: max {k['p_max']:.0f} Pa "
+                     f"= {k['p_max'] / rho_g_d:.2f} ρ0gd at t = {k['t_max']:.4g} s")
+        else:
+            label = name
+        ax.set_ylabel("P [Pa]")
+        ax.text(0.01, 0.9, label, transform=ax.transAxes, va="top", fontsize=9)
+    axes[-1, 0].set_xlabel("t [s]")
+    axes[0, 0].set_title(f"{s['run']['name']}: pressure at the probes (ρ0 g d = {rho_g_d:.0f} Pa)")
+    save(fig, out, "pressure_probes.png")
 
 
 def plot_pressure(run, s, out):
@@ -150,6 +180,8 @@ def plot_pressure(run, s, out):
 
 
 def plot_impact_particles(run, s, out):
+    if s["force"] is None:
+        return
     # The periodic snapshots and the one the run wrote at its largest force (snapshots/max_force.h5).
     snaps = sorted(glob.glob(os.path.join(run, "snapshots", "snapshot_*.h5")))
     snaps += glob.glob(os.path.join(run, "snapshots", "max_force.h5"))
@@ -256,7 +288,7 @@ def main(argv):
                   file=sys.stderr)
             failed = 1
             continue
-        for plot in (plot_force, plot_gauges, plot_pressure, plot_impact_particles):
+        for plot in (plot_force, plot_gauges, plot_pressure_probes, plot_pressure, plot_impact_particles):
             try:
                 plot(run, s, out)
             except Exception as e:  # one plot's failure must not cost the others

@@ -1,4 +1,4 @@
-# The library in layers (core ← physics ← io ← analysis ← report) and the thin command line.
+# The library in layers (core ← physics ← io ← run, io ← analysis ← report) and the thin command line.
 add_library(wavesph_core
   core/cell_index.cpp
   core/integrators.cpp
@@ -22,6 +22,7 @@ add_library(wavesph_physics
 target_link_libraries(wavesph_physics PUBLIC wavesph_core Eigen3::Eigen fmt::fmt)
 
 add_library(wavesph_io
+  io/build_id.cpp
   io/case_file.cpp
   io/checkpoint.cpp
   io/csv_series.cpp
@@ -32,21 +33,30 @@ add_library(wavesph_io
   io/hdf5_util.cpp
   io/json_writer.cpp
   io/plots.cpp
-  io/progress.cpp
-  io/run.cpp
   io/toml_section.cpp
   io/wall_lattice.cpp)
 target_link_libraries(wavesph_io PUBLIC wavesph_physics tomlplusplus::tomlplusplus fmt::fmt)
 target_include_directories(wavesph_io PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(wavesph_io PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(wavesph_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-# The build id (generated/build_id.hpp), refreshed at every build: see build_id.cmake.
+# The build id (generated/build_id_value.hpp), refreshed at every build: see build_id.cmake.
 add_custom_target(wavesph_build_id
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/build_id.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/build_id.cmake
-  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/build_id.hpp
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/build_id_value.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/build_id.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/build_id_value.hpp
   COMMENT "build id")
 add_dependencies(wavesph_io wavesph_build_id)
+
+# Running a case into a run directory: the time loop's driver, its outputs (the probes), progress and stop.
+add_library(wavesph_run
+  run/check_report.cpp
+  run/probes.cpp
+  run/progress.cpp
+  run/run.cpp
+  run/run_observer.cpp
+  run/stop_signal.cpp)
+target_link_libraries(wavesph_run PUBLIC wavesph_io fmt::fmt)
+target_include_directories(wavesph_run PRIVATE ${HDF5_INCLUDE_DIRS})
 
 # `wavesph analyze`: the analysis of a run directory's series (analysis/), and its reports (the run's and the
 # sweep's, in io/ beside the other writers, a layer above the analysis they write).
@@ -72,5 +82,5 @@ configure_file(app/demo_case.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/de
 
 add_executable(wavesph app/main.cpp)
 target_include_directories(wavesph PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(wavesph PRIVATE wavesph_report CLI11::CLI11)
+target_link_libraries(wavesph PRIVATE wavesph_report wavesph_run CLI11::CLI11)
 set_target_properties(wavesph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

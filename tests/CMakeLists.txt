@@ -13,6 +13,7 @@ add_executable(wavesph_unit_tests
   physics/test_repulsive_wall.cpp
   physics/test_dummy_wall.cpp
   physics/test_free_surface.cpp
+  physics/test_point_pressure.cpp
   physics/test_wave_analysis.cpp
   physics/test_breakwater_formulas.cpp
   physics/test_force_analysis.cpp
@@ -32,13 +33,13 @@ add_executable(wavesph_unit_tests
   io/test_formulas_report.cpp
   io/test_csv_table.cpp
   io/test_json_writer.cpp
-  io/test_run.cpp
+  run/test_run.cpp
   io/test_run_report.cpp
   io/test_sweep_report.cpp
   analysis/test_run_analysis.cpp
   analysis/synthetic_run.cpp)
 target_include_directories(wavesph_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # analysis/synthetic_run.hpp
-target_link_libraries(wavesph_unit_tests PRIVATE wavesph_report GTest::gtest_main)
+target_link_libraries(wavesph_unit_tests PRIVATE wavesph_report wavesph_run GTest::gtest_main)
 target_compile_definitions(wavesph_unit_tests PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            WAVESPH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/unit")
 # One OpenMP thread per test: ctest -j2 runs two side by side (more threads than cores makes OpenMP's
@@ -49,12 +50,13 @@ gtest_discover_tests(wavesph_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONM
 add_executable(wavesph_regression_tests
   regression/test_still_tank.cpp
   regression/test_dam_break.cpp
+  regression/test_dam_break_impact.cpp
   regression/test_determinism.cpp
   regression/test_policies.cpp
   regression/test_restart.cpp
   regression/test_list_skin.cpp
   regression/run_helpers.cpp)
-target_link_libraries(wavesph_regression_tests PRIVATE wavesph_io GTest::gtest_main)
+target_link_libraries(wavesph_regression_tests PRIVATE wavesph_run GTest::gtest_main)
 target_compile_definitions(wavesph_regression_tests PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            WAVESPH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/runs")
 gtest_discover_tests(wavesph_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS regression
@@ -84,7 +86,7 @@ set(no_test_ran "\\[==========\\] 0 tests from 0 test suites ran")
 # The wave flume: each run is one test (one thread each, so that ctest -j2 runs two side by side); the
 # absorption comparison needs both absorption runs (CTest fixtures).
 add_executable(wavesph_flume_tests regression/test_flume.cpp regression/run_helpers.cpp)
-target_link_libraries(wavesph_flume_tests PRIVATE wavesph_io GTest::gtest_main)
+target_link_libraries(wavesph_flume_tests PRIVATE wavesph_run GTest::gtest_main)
 target_compile_definitions(wavesph_flume_tests PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            WAVESPH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/runs")
 foreach(t GenerationWavelengthAndHeightAtThePaddle AbsorptionOnRun AbsorptionOffRun AbsorptionKeepsTheWaveInFrontOfTheWallSteady)
@@ -100,7 +102,7 @@ set_tests_properties(Flume.AbsorptionKeepsTheWaveInFrontOfTheWallSteady PROPERTI
 
 # The breakwater: each run is one test, as for the flume.
 add_executable(wavesph_breakwater_tests regression/test_breakwater.cpp regression/run_helpers.cpp)
-target_link_libraries(wavesph_breakwater_tests PRIVATE wavesph_report GTest::gtest_main)
+target_link_libraries(wavesph_breakwater_tests PRIVATE wavesph_report wavesph_run GTest::gtest_main)
 target_compile_definitions(wavesph_breakwater_tests PRIVATE WAVESPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            WAVESPH_TEST_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/runs")
 foreach(t StillWaterForceAndPressureProfileAreHydrostatic StillWaterIsHydrostaticWithTheWavesPreset DemoCase8RunsThroughAnalyze

@@ -37,7 +37,7 @@ double median_interval(const std::vector<double>& t) {
   return d[d.size() / 2];
 }
 
-// The invariant monitor's events of the run (series/events.csv, io/run.hpp), one warning line each: the nine
+// The invariant monitor's events of the run (series/events.csv, run/run.hpp), one warning line each: the nine
 // cells before the message hold no comma, the message is the rest of the row (quoted by RFC 4180).
 void read_events(const fs::path& path, std::vector<std::string>& warnings) {
   std::ifstream in(path);
@@ -221,6 +221,15 @@ void analyze_variants(RunAnalysis& r, const CsvTable& v) {
 
 // RunAnalysis::incident: the first harmonic at each gauge where the depth is d, then the least-squares
 // separation over the window and over each of its halves.
+// The gauge or probe of the case a column of a series is of; none if the case no longer names it.
+template <class Spec>
+const Spec* spec_named(const std::vector<Spec>& specs, const std::string& name) {
+  for (const Spec& s : specs) {
+    if (s.name == name) return &s;
+  }
+  return nullptr;
+}
+
 void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
   const std::vector<double>& t = g["t"];
   if (t.empty() || t.back() - r.options.t_from < 2 * r.period) {
@@ -289,10 +298,8 @@ void analyze_gauges(RunAnalysis& r, const CsvTable& g, const Case& c) {
     if (name == "t") continue;
     GaugeHeights h;
     h.name = name;
-    h.x = kNaN;
-    for (const GaugeSpec& spec : c.gauges) {
-      if (spec.name == name) h.x = spec.x;
-    }
+    const GaugeSpec* spec = spec_named(c.gauges, name);
+    h.x = spec ? spec->x : kNaN;
     const std::vector<Wave> waves = zero_upcrossing_waves(g["t"], g[name], r.options.t_from, g["t"].back());
     std::vector<double> heights, periods;
     for (const Wave& w : waves) {
@@ -312,6 +319,34 @@ void analyze_gauges(RunAnalysis& r, const CsvTable& g, const Case& c) {
     if (h.count > 0 && std::isfinite(h.x) && seaward && nearer) r.structure_gauge = r.gauges.size() - 1;
   }
   separate_waves(r, g, c);
+}
+
+void analyze_levels(RunAnalysis& r, const CsvTable& g, const Case& c) {
+  if (g["t"].empty()) return;
+  for (const std::string& name : g.columns) {
+    if (name == "t") continue;
+    const GaugeSpec* spec = spec_named(c.gauges, name);
+    GaugeLevels l{name, spec ? spec->x : kNaN, kNaN, kNaN, g[name].back()};
+    for (double v : g[name]) {
+      if (!std::isfinite(v)) continue;  // a dry gauge
+      l.min = std::isfinite(l.min) ? std::min(l.min, v) : v;
+      l.max = std::isfinite(l.max) ? std::max(l.max, v) : v;
+    }
+    r.levels.push_back(l);
+  }
+}
+
+void analyze_pressure_probes(RunAnalysis& r, const CsvTable& p, const Case& c) {
+  const std::vector<double>& t = p["t"];
+  if (t.empty()) return;
+  for (const std::string& name : p.columns) {
+    if (name == "t") continue;
+    const PressureProbeSpec* spec = spec_named(c.pressure_probes, name);
+    const std::vector<double>& v = p[name];
+    const auto top = std::max_element(v.begin(), v.end());  // the first of equal maxima
+    r.pressure_probes.push_back({name, spec ? spec->x : kNaN, spec ? spec->z : kNaN, *top,
+                                 t[static_cast<std::size_t>(top - v.begin())], v.back()});
+  }
 }
 
 void analyze_overtopping(RunAnalysis& r, const CsvTable& d) {
@@ -404,18 +439,30 @@ RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
   if (!fs::is_directory(d)) throw InputError(fmt::format("{}: no such run directory", dir));
   const fs::path case_path = required_file(d, "case.toml", "not a run directory");
   const Case c = load_case(case_path.string());
-  if (!c.wavemaker) {
-    throw InputError(fmt::format("{}: the case has no [wavemaker]: analyze needs the wave period", case_path.string()));
+  const fs::path series = d / "series";
+  const auto has = [&](const char* name) { return fs::is_regular_file(series / name); };
+  const bool has_force = has("caisson_force.csv") || c.breakwater.has_value();  // a breakwater's run must have it
+  if (has_force && !c.wavemaker) {
+    throw InputError(fmt::format("{}: the case has no [wavemaker]: analyze needs the wave period to cut the "
+                                 "caisson force into waves", case_path.string()));
+  }
+  if (!has_force && !has("gauges.csv") && !has("pressure_probes.csv")) {
+    throw InputError(fmt::format("{}: nothing to analyse: no caisson force, gauge or pressure probe series",
+                                 series.string()));
   }
   const Scene scene = build_scene(c);  // the depth, and the wave at that depth
   RunAnalysis r;
   r.dir = dir;
   r.name = c.name;
   r.options = opt;
-  r.height = scene.piston->wave.height;
-  r.period = scene.piston->wave.period;
-  r.depth = scene.piston->wave.depth;
-  r.length = scene.piston->wave.length;
+  r.has_wave = scene.piston.has_value();
+  r.depth = scene.sph.depth;
+  if (r.has_wave) {
+    r.height = scene.piston->wave.height;
+    r.period = scene.piston->wave.period;
+    r.depth = scene.piston->wave.depth;
+    r.length = scene.piston->wave.length;
+  }
   r.z_swl = scene.sph.z_swl;
   r.rho0 = c.sph.rho0;
   r.gravity = c.gravity;
@@ -423,22 +470,28 @@ RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
   r.section = scene.section;
   r.berm_width = scene.berm_width;
 
-  if (fs::is_regular_file(d / "series" / "events.csv")) read_events(d / "series" / "events.csv", r.warnings);
-  const fs::path force = required_file(d / "series", "caisson_force.csv", "the caisson force series");
-  analyze_force(r, read_series(force, r.warnings));
+  if (has("events.csv")) read_events(series / "events.csv", r.warnings);
+  if (has_force) {
+    const fs::path force = required_file(series, "caisson_force.csv", "the caisson force series");
+    r.has_force = true;
+    analyze_force(r, read_series(force, r.warnings));
+  }
   r.separation_note = "no gauge series (series/gauges.csv)";  // until analyze_gauges finds one
-  if (fs::is_regular_file(d / "series" / "gauges.csv")) {
-    analyze_gauges(r, read_series(d / "series" / "gauges.csv", r.warnings), c);
+  if (has("gauges.csv")) {
+    const CsvTable g = read_series(series / "gauges.csv", r.warnings);
+    if (r.has_wave) analyze_gauges(r, g, c);
+    else analyze_levels(r, g, c);
   }
-  if (fs::is_regular_file(d / "series" / "diagnostics.csv")) {
-    const CsvTable diag = read_series(d / "series" / "diagnostics.csv", r.warnings);
-    if (diag.has("overtopping")) analyze_overtopping(r, diag);
+  if (has("pressure_probes.csv")) analyze_pressure_probes(r, read_series(series / "pressure_probes.csv", r.warnings), c);
+  if (has("diagnostics.csv")) {
+    const CsvTable diag = read_series(series / "diagnostics.csv", r.warnings);
+    if (diag.has("overtopping") && r.has_force) analyze_overtopping(r, diag);
   }
-  if (fs::is_regular_file(d / "series" / "caisson_pressure.csv")) {
-    analyze_pressure(r, read_series(d / "series" / "caisson_pressure.csv", r.warnings));
+  if (r.has_force && has("caisson_pressure.csv")) {
+    analyze_pressure(r, read_series(series / "caisson_pressure.csv", r.warnings));
   }
-  if (fs::is_regular_file(d / "series" / "caisson_force_variants.csv")) {
-    analyze_variants(r, read_series(d / "series" / "caisson_force_variants.csv", r.warnings));
+  if (r.has_force && has("caisson_force_variants.csv")) {
+    analyze_variants(r, read_series(series / "caisson_force_variants.csv", r.warnings));
   }
   r.formulas = breakwater_formulas(r);
   return r;

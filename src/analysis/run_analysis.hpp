@@ -6,9 +6,10 @@
 // Reads (DIR = a run directory):
 //   DIR/case.toml                  the resolved case, through the case parser: H and T from [wavemaker], the
 //                                  depth d from the geometry, the optional [breakwater] keys
-//   DIR/series/caisson_force.csv   t, force_cv[, force_wall] [N/m]                          (required)
+//   DIR/series/caisson_force.csv   t, force_cv[, force_wall] [N/m]          (required with a [breakwater])
 //   DIR/series/caisson_pressure.csv t, p@<z> … [Pa], one column per face element             (optional)
 //   DIR/series/gauges.csv          t, η [m] per gauge                                        (optional)
+//   DIR/series/pressure_probes.csv t, P [Pa] per pressure probe                             (optional)
 //   DIR/series/diagnostics.csv     its column `overtopping`, cumulative [m²/m]             (optional)
 //   DIR/series/caisson_force_variants.csv  t, force_cv of other control volumes         (optional)
 // A row whose t repeats the time of an earlier row to the bit starts the rows of a resumed run written again (in a
@@ -62,6 +63,21 @@ struct GaugeHeights {
   double period = 0;       // mean zero-up-crossing period [s]
 };
 
+// A gauge of a run without a wavemaker (a dam break): the range of its level.
+struct GaugeLevels {
+  std::string name;
+  double x = 0;                      // [m] (NaN if the case no longer names the gauge)
+  double min = 0, max = 0, last = 0;  // η = z_s − d [m]: lowest, highest, at the end of the series
+};
+
+// A pressure probe's largest pressure (series/pressure_probes.csv).
+struct ProbePeak {
+  std::string name;
+  double x = 0, z = 0;      // [m] (NaN if the case no longer names the probe)
+  double max = 0, t_max = 0;  // the largest pressure [Pa] and its time [s]
+  double last = 0;          // at the end of the series [Pa]
+};
+
 struct PressureProfile {
   std::size_t wave = 0;           // WaveRow::index
   double t = 0;                   // the pressure sample nearest t_F1 [s]
@@ -95,10 +111,16 @@ struct VariantStats {
   ForceStats stats;
 };
 
+// What analyze finds in a run: the per-wave analysis of the caisson force where the run has one (a case
+// with a [breakwater] must), the waves at the gauges where the case has a wavemaker, the gauges' levels
+// where it has none, and the pressure probes' peaks.
 struct RunAnalysis {
   std::string dir, name;
   AnalyzeOptions options;
-  double height = 0, period = 0, depth = 0, length = 0;  // the target wave: H, T, d, L (linear theory)
+  bool has_wave = false;   // the case has a [wavemaker]: height, period, length are its target wave
+  bool has_force = false;  // the run has series/caisson_force.csv: the force's fields (dt … variants) are set
+  double height = 0, period = 0, depth = 0, length = 0;  // the target wave: H, T, d, L (linear theory); d
+                                                         // the still-water depth in every case
   double z_swl = 0;                // still-water level [m]
   double rho0 = 1000, gravity = 9.81;  // [kg/m³], [m/s²]
   std::optional<BreakwaterSpec> breakwater;
@@ -112,7 +134,9 @@ struct RunAnalysis {
   std::vector<WaveRow> waves;
   std::vector<WaveWindow> windows;  // the waves' sample ranges in the force series (one per WaveRow)
   ForceStats cv, wall;
-  std::vector<GaugeHeights> gauges;
+  std::vector<GaugeHeights> gauges;  // with a wavemaker
+  std::vector<GaugeLevels> levels;   // without one
+  std::vector<ProbePeak> pressure_probes;
   // The gauge nearest the structure: the largest x with waves (in front of caisson_face_x when known).
   std::optional<std::size_t> structure_gauge;
   // The incident and reflected waves (physics/wave_analysis.hpp), separated at the gauges in front of the
@@ -159,7 +183,8 @@ struct RunAnalysis {
 };
 
 // Reads and analyses one run directory. InputError (one line) for a missing directory or file, an unusable
-// series, or no wave with an F1 after t_from.
+// series, a force series without a wavemaker (its waves are cut at the wave period), no wave with an F1
+// after t_from, or nothing to analyse (no force, gauge or pressure probe series).
 RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt);
 
 }  // namespace wavesph

@@ -10,20 +10,23 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "analysis/run_analysis.hpp"
 #include "app/demo_case.hpp"
 #include "core/error.hpp"
 #include "core/openmp_wait.hpp"
+#include "io/build_id.hpp"
 #include "io/case_file.hpp"
 #include "io/formulas_report.hpp"
 #include "io/geometry.hpp"
 #include "io/plots.hpp"
-#include "io/progress.hpp"
-#include "io/run.hpp"
 #include "io/run_report.hpp"
 #include "io/sweep_report.hpp"
 #include "physics/kernel_correction.hpp"
+#include "run/check_report.hpp"
+#include "run/progress.hpp"
+#include "run/run.hpp"
 
 namespace wavesph {
 namespace {
@@ -87,81 +90,7 @@ std::string one_line(std::string m) {
 }
 
 int cmd_check(const std::string& path, const std::vector<std::string>& sets) {
-  const Case c = read_case_arg(path, sets);
-  const Scene sc = build_scene(c);
-  const SphParams& p = sc.sph;
-  const double dt_cv = p.rest_step();
-  const double steps = c.t_end / dt_cv;
-  const int evals = p.integrator == Integrator::kVerlet ? 1 : 2;
-  fmt::print("case            {} ({})\n", c.name, c.file);
-  if (!c.description.empty()) fmt::print("                {}\n", c.description);
-  fmt::print("particles       {} fluid + {} wall = {}\n", sc.n_fluid, sc.n_wall, sc.n_fluid + sc.n_wall);
-  if (sc.n_near_wall) fmt::print("                ({} lattice points left empty within dx/2 of a wall)\n", sc.n_near_wall);
-  if (sc.lattice_shift > 0) {
-    fmt::print("                (dummy walls' horizontal and vertical segments moved onto the fluid's lattice, "
-               "by up to {:.3g} mm)\n", 1e3 * sc.lattice_shift);
-  }
-  fmt::print("dx, h           {:g} m, {:.5g} m (h/dx = {:.4g})\n", p.dx, p.h, p.h / p.dx);
-  fmt::print("depth d         {:.5g} m (still-water level z = {:.5g} m)\n", p.depth, p.z_swl);
-  fmt::print("c0              {:.5g} m/s (c_s = {:g}), B = {:.5g} Pa\n", p.c0, p.sound_coef,
-             p.c0 * p.c0 * p.rho0 / 7.0);
-  fmt::print("scheme          {} kernel, {} viscosity, {} integrator, CFL {:g}{}{}\n", p.kernel, p.viscosity,
-             name(p.integrator), p.cfl, p.xsph ? ", XSPH" : "",
-             !p.kernel_correction ? ""
-             : std::isfinite(p.kernel_correction_x_min)
-                 ? fmt::format(", kernel gradient correction for x ≥ {:g} m", p.kernel_correction_x_min)
-                 : ", kernel gradient correction");
-  fmt::print("Shepard filter  {}\n", p.shepard.period > 0 ? fmt::format("every {} steps", p.shepard.period) : "off");
-  fmt::print("diffusion       {}\n",
-             p.density_diffusion > 0 ? fmt::format("density (δ-SPH), δ = {:g}, form {}", p.density_diffusion,
-                                                   p.density_diffusion_renormalised ? "antuono" : "fourtakas")
-                                     : "off");
-  fmt::print("expected dt     {:.4g} s (CFL·h/c0; the run adapts it)\n", dt_cv);
-  fmt::print("time.end        {:g} s → about {:.0f} steps, {:.3g} particle-steps ({} force evaluations each)\n",
-             c.t_end, steps, steps * (sc.n_fluid + sc.n_wall), evals);
-  // A rough guide, not a promise: the rate per thread measured on this project's 2-core machine once the
-  // particles have left the initial lattice (notes/performance.md, the wavesph_throughput --warmup table:
-  // the dam break 1.85·10⁶ on one thread, 3.46·10⁶ on two); the run prints its own rate and ETA.
-  constexpr double kRatePerThread = 1.6e6;  // [particle-steps/s per thread]
-  // The kernel gradient correction's own pass costs about 1.5 times the time per step (the same
-  // measurement: the dam break 3.5·10⁶ without, 2.2·10⁶ with it), in proportion to the fluid it covers.
-  std::size_t n_corrected = 0;
-  for (std::size_t i = 0; p.kernel_correction && i < sc.particles.size(); ++i) {
-    n_corrected += KernelCorrection::corrects(sc.particles, i, p.kernel_correction_x_min);
-  }
-  const double rate = kRatePerThread / (1.0 + 0.5 * static_cast<double>(n_corrected) / sc.particles.size());
-  const int threads = resolve_threads(0);
-  const std::string measured = "as measured on a 2-core machine, notes/performance.md";
-  fmt::print("wall time       about {} on {} threads, a rough guide at {:.2g} particle-steps/s per thread ({}); "
-             "the run prints its own rate\n",
-             Progress::format_duration(steps * (sc.n_fluid + sc.n_wall) / (rate * threads)), threads, rate,
-             n_corrected ? fmt::format("{:.2g} {}, less the kernel correction's pass", kRatePerThread, measured)
-                         : measured);
-  fmt::print("domain          [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m, {} x {} cells of {:.4g} m\n", sc.grid.x_lo,
-             sc.grid.x_hi, sc.grid.z_lo, sc.grid.z_hi, sc.grid.nx, sc.grid.nz, sc.grid.cell);
-  if (sc.caisson) {
-    const CaissonFace& f = *sc.caisson;
-    const ControlVolumeIntegrator cv(f, TaitEos(p.rho0, p.c0));
-    fmt::print("caisson face    x = {:g} m from the berm z = {:g} m to the crest z = {:g} m; lee (overtopping) from "
-               "x = {:g} m\n", f.x, f.z_bottom, f.z_top, sc.grid.x_sink);
-    fmt::print("force           {} elements of {:.4g} m, control volumes {:.4g} m deep x {:.4g} m high\n",
-               cv.element_z().size(), cv.element_height(), f.l_int, f.d_int);
-  }
-  if (sc.piston) {
-    const PistonParams& pp = *sc.piston;
-    fmt::print("{}", formulas_text(pp, sc.section, {.berm_width = sc.berm_width, .rho = p.rho0}));
-    fmt::print("ramp            {:g} s; absorption {}\n", pp.ramp,
-               pp.absorption ? fmt::format("on, η measured {:.4g} m in front of the paddle, drift time {:g} s",
-                                           pp.gauge_offset, pp.drift_time)
-                             : std::string("off"));
-    fmt::print("resolution      {:.3g} particles per wave height, {:.3g} per wavelength, {:.3g} per depth\n",
-               pp.wave.height / p.dx, pp.wave.length / p.dx, pp.wave.depth / p.dx);
-  }
-  for (const GaugeSpec& g : c.gauges) {
-    fmt::print("gauge           {} at x = {:g} m{}\n", g.name, g.x,
-               sc.piston ? fmt::format(" ({:.3f} L from the paddle)", (g.x - sc.piston->x0) / sc.piston->wave.length)
-                         : std::string());
-  }
+  fmt::print("{}", check_report(read_case_arg(path, sets), resolve_threads(0)));
   return kExitOk;
 }
 
@@ -175,6 +104,27 @@ int cmd_formulas(const std::string& path, const std::vector<std::string>& sets, 
                             .rho = sc.sph.rho0};
   fmt::print("{}", json ? formulas_json(*sc.piston, sc.section, opt) : formulas_text(*sc.piston, sc.section, opt));
   return kExitOk;
+}
+
+// What analyze found in a run, in one line: the force maxima, else the pressure probes' peaks and the gauges.
+std::string run_line(const RunAnalysis& r, double t_from) {
+  if (r.has_force) {
+    const std::string f2 = r.cv.f2.count ? fmt::format("F2 mean {:.1f} N/m ({} waves)", r.cv.f2.mean, r.cv.f2.count)
+                                         : std::string("no second peak (F2) found in any wave");
+    return fmt::format("{} waves from t = {:g} s: F1 mean {:.1f} N/m (max {:.1f}), {}", r.cv.f1.count, t_from,
+                       r.cv.f1.mean, r.cv.f1.max, f2);
+  }
+  std::vector<std::string> parts;
+  for (const ProbePeak& p : r.pressure_probes) parts.push_back(fmt::format("{} max {:.0f} Pa at t = {:.4g} s", p.name, p.max, p.t_max));
+  if (r.has_wave) {
+    for (const GaugeHeights& g : r.gauges) {
+      parts.push_back(g.count ? fmt::format("{} H mean {:.4f} m ({} waves)", g.name, g.mean, g.count)
+                              : fmt::format("{} no waves", g.name));
+    }
+  } else {
+    for (const GaugeLevels& l : r.levels) parts.push_back(fmt::format("{} η {:.4f} to {:.4f} m", l.name, l.min, l.max));
+  }
+  return fmt::format("{}", fmt::join(parts, ", "));
 }
 
 int cmd_analyze(const std::vector<std::string>& dirs, const std::string& out, double t_from, bool plots) {
@@ -192,13 +142,18 @@ int cmd_analyze(const std::vector<std::string>& dirs, const std::string& out, do
   opt.t_from = t_from;
   std::vector<RunAnalysis> runs;
   for (const std::string& d : dirs) runs.push_back(analyze_run(d, opt));  // every run read before any report
+  if (runs.size() > 1) {
+    for (const RunAnalysis& r : runs) {
+      if (!r.has_force) {
+        throw InputError(fmt::format("{}: no caisson force series: a sweep of several runs compares their force "
+                                     "maxima (analyze it alone)", r.dir));
+      }
+    }
+  }
   for (const RunAnalysis& r : runs) {
     for (const std::string& w : r.warnings) std::fprintf(stderr, "wavesph: warning: %s\n", one_line(w).c_str());
     write_run_report(r);
-    const std::string f2 = r.cv.f2.count ? fmt::format("F2 mean {:.1f} N/m ({} waves)", r.cv.f2.mean, r.cv.f2.count)
-                                         : std::string("no second peak (F2) found in any wave");
-    fmt::print("{}: {} waves from t = {:g} s: F1 mean {:.1f} N/m (max {:.1f}), {}; report in {}/report/summary.md\n",
-               r.dir, r.cv.f1.count, t_from, r.cv.f1.mean, r.cv.f1.max, f2, r.dir);
+    fmt::print("{}: {}; report in {}/report/summary.md\n", r.dir, run_line(r, t_from), r.dir);
   }
   std::string sweep_dir;
   if (runs.size() > 1) {
@@ -266,8 +221,8 @@ int main(int argc, char** argv) {
   double t_from = 10.0;
   bool no_plots = false;
   CLI::App* analyze = app.add_subcommand(
-      "analyze", "Per-wave force maxima F1/F2, wave heights and overtopping of runs into DIR/report; several "
-                 "DIRs also give the sweep report");
+      "analyze", "Per-wave force maxima F1/F2, wave heights, overtopping and pressure-probe peaks of runs into "
+                 "DIR/report (a run without a caisson: its gauges and probes); several DIRs also give the sweep report");
   analyze->add_option("DIR", run_dirs, "Run directories (of `wavesph run`)")->required();
   analyze->add_option("-o,--output", out_dir, "Sweep report directory (default: sweep_report/ beside the first DIR)");
   analyze->add_option("--from", t_from, "Statistics over the waves starting at t ≥ this time [s]")

@@ -38,7 +38,6 @@ SortResult CellIndex::sort(Particles& s, const CellGrid& grid, ListPositions at)
   constexpr std::uint32_t kLostKey = 0xffffffffu;  // above every Morton key of 16-bit cells
   constexpr std::uint32_t kEscapedKey = 0xfffffffeu;
   constexpr std::uint32_t kSunkKey = 0xfffffffdu;
-  constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
   keys_.resize(n);
   const double inv = 1.0 / grid.cell;
   // Ids are unique, so the largest is at least n − 1: its bit width is enough room for every id.
@@ -58,7 +57,7 @@ SortResult CellIndex::sort(Particles& s, const CellGrid& grid, ListPositions at)
     std::uint32_t key;
     if (s.z_list[i] > grid.z_hi) {
       key = kLostKey;
-    } else if (s.x_list[i] >= grid.x_sink && s.kind[i] == kFluid) {
+    } else if (s.x_list[i] >= grid.x_sink && s.kind[i] == Kind::kFluid) {
       key = kSunkKey;
     } else if (!(fx >= 0 && fz >= 0 && fx < grid.nx)) {  // also catches NaN
       key = kEscapedKey;
@@ -115,7 +114,6 @@ SortResult CellIndex::sort(Particles& s, const CellGrid& grid, ListPositions at)
 
 void CellIndex::build_lists(const Particles& s) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-  constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
   const double cell2 = grid_.cell * grid_.cell;
   fluid_.count.resize(static_cast<std::size_t>(n));
   walls_.count.resize(static_cast<std::size_t>(n));
@@ -141,7 +139,7 @@ void CellIndex::build_lists(const Particles& s) {
       const int z_first = cz > 0 ? cz - 1 : 0, z_last = cz + 1 < grid_.nz ? cz + 1 : cz;
       // A fluid particle keeps j > i, a wall particle every j ≠ i (j ≥ lowest, without i itself).
       const auto self = static_cast<std::uint32_t>(i);
-      const bool is_fluid = s.kind[i] == kFluid;
+      const bool is_fluid = s.kind[i] == Kind::kFluid;
       const std::uint32_t lowest = is_fluid ? self + 1 : 0;
       auto add_wall = [&](std::uint32_t j, double dx, double dz) {
         // A repulsive wall particle (wall_type 0) acts through its normal distance: kept at any distance.
@@ -154,11 +152,11 @@ void CellIndex::build_lists(const Particles& s) {
           std::uint32_t j = begin_[cj];
           const std::uint32_t e = end_[cj];
           for (const std::uint32_t below = std::min(e, lowest); j < below; ++j) {  // walls only
-            if (s.kind[j] != kFluid) add_wall(j, x_i - s.x_list[j], z_i - s.z_list[j]);
+            if (s.kind[j] != Kind::kFluid) add_wall(j, x_i - s.x_list[j], z_i - s.z_list[j]);
           }
           for (; j < e; ++j) {
             const double dx = x_i - s.x_list[j], dz = z_i - s.z_list[j];
-            if (s.kind[j] != kFluid) {
+            if (s.kind[j] != Kind::kFluid) {
               add_wall(j, dx, dz);
               continue;
             }

@@ -7,7 +7,6 @@
 namespace wavesph {
 
 namespace {
-constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
 }  // namespace
 
 double pc_predict(Particles& s, double dt, Advection u) {
@@ -16,7 +15,7 @@ double pc_predict(Particles& s, double dt, Advection u) {
   double max_disp2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : max_disp2)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (s.kind[i] != kFluid) continue;
+    if (s.kind[i] != Kind::kFluid) continue;
     s.x_n[i] = s.x[i];
     s.z_n[i] = s.z[i];
     s.vx_n[i] = s.vx[i];
@@ -37,7 +36,7 @@ double pc_correct(Particles& s, double dt, Advection u) {
   double max_disp2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : max_disp2)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (s.kind[i] != kFluid) continue;
+    if (s.kind[i] != Kind::kFluid) continue;
     s.x[i] = s.x_n[i] + dt * u.ux[i];  // u at n+½ (read before v is overwritten)
     s.z[i] = s.z_n[i] + dt * u.uz[i];
     s.vx[i] = s.vx_n[i] + dt * s.ax[i];
@@ -54,7 +53,7 @@ double verlet_step(Particles& s, double dt, bool forward, Advection u) {
   double max_disp2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : max_disp2)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (s.kind[i] != kFluid) continue;
+    if (s.kind[i] != Kind::kFluid) continue;
     s.x[i] += dt * u.ux[i] + half_dt2 * s.ax[i];
     s.z[i] += dt * u.uz[i] + half_dt2 * s.az[i];
     const double vx = s.vx[i], vz = s.vz[i], rho = s.rho[i];

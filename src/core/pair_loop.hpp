@@ -59,14 +59,13 @@ inline void for_each_pair(const Particles& s, const CellIndex& cells, std::size_
 // contributions in an order that depends on the particles alone: the same bits for any number of threads.
 template <class OnParticle>
 inline void for_each_fluid_particle_by_strips(const Particles& s, const CellIndex& cells, OnParticle&& on_particle) {
-  constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
   const std::ptrdiff_t n_strips = static_cast<std::ptrdiff_t>(cells.num_strips());
   for (std::ptrdiff_t parity = 0; parity < 2; ++parity) {
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::ptrdiff_t k = parity; k < n_strips; k += 2) {
       const CellIndex::IndexRange strip = cells.strip(static_cast<std::size_t>(k));
       for (std::uint32_t i = strip.begin; i < strip.end; ++i) {
-        if (s.kind[i] == kFluid) on_particle(i);
+        if (s.kind[i] == Kind::kFluid) on_particle(i);
       }
     }
   }

@@ -27,6 +27,8 @@ void Particles::permute(std::span<const std::uint32_t> perm) {
       permute_one(f, buf_d_, perm);
     } else if constexpr (std::is_same_v<T, std::uint32_t>) {
       permute_one(f, buf_u32_, perm);
+    } else if constexpr (std::is_same_v<T, Kind>) {
+      permute_one(f, buf_kind_, perm);
     } else {
       static_assert(std::is_same_v<T, std::uint8_t>, "add a permute buffer for this field type");
       permute_one(f, buf_u8_, perm);
@@ -35,7 +37,7 @@ void Particles::permute(std::span<const std::uint32_t> perm) {
 }
 
 std::size_t Particles::bytes_per_particle() {
-  std::size_t bytes = sizeof(double) + sizeof(std::uint32_t) + sizeof(std::uint8_t);  // the permute buffers
+  std::size_t bytes = sizeof(double) + sizeof(std::uint32_t) + sizeof(Kind) + sizeof(std::uint8_t);  // the permute buffers
   Particles().for_each_field([&](std::string_view, const auto& f, unsigned) {
     bytes += sizeof(typename std::decay_t<decltype(f)>::value_type);
   });
@@ -46,7 +48,7 @@ std::size_t Particles::push(Kind k, double x_, double z_, double mass, double de
   const std::size_t i = size();
   resize(i + 1);
   id[i] = static_cast<std::uint32_t>(i);
-  kind[i] = static_cast<std::uint8_t>(k);
+  kind[i] = k;
   x[i] = x_n[i] = x_;
   z[i] = z_n[i] = z_;
   x_list[i] = z_list[i] = std::numeric_limits<double>::quiet_NaN();  // not in a list yet

@@ -29,7 +29,7 @@ enum FieldFlag : unsigned {
 struct Particles {
   // Identity.
   std::vector<std::uint32_t> id;   // stable particle id [-]
-  std::vector<std::uint8_t> kind;  // Kind [-]
+  std::vector<Kind> kind;          // [-]
   // State.
   std::vector<double> x, z;        // position [m]
   std::vector<double> vx, vz;      // velocity [m/s]
@@ -144,6 +144,7 @@ struct Particles {
   // Reusable buffers for permute (one per element type).
   std::vector<double> buf_d_;
   std::vector<std::uint32_t> buf_u32_;
+  std::vector<Kind> buf_kind_;
   std::vector<std::uint8_t> buf_u8_;
 };
 

@@ -42,6 +42,8 @@ class Stepper {
   virtual std::string describe() const = 0;
   // Free-surface level z_s at abscissa x (DESIGN.md §3, physics/free_surface.hpp); NaN where dry.
   virtual double surface_level(double x) const = 0;
+  // Pressure at the point (x, z) as a transducer there reads it (physics/point_pressure.hpp); 0 where dry [Pa].
+  virtual double pressure_at(double x, double z) const = 0;
   // The wavemaker, if the scene has one.
   virtual const Piston* piston() const { return nullptr; }
   // Solver state beyond the particles and the clock (the wavemaker's), for checkpoints.

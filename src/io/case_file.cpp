@@ -1,6 +1,7 @@
 #include "io/case_file.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "io/geometry.hpp"
 #include "physics/linear_waves.hpp"
 #include "physics/solver_registry.hpp"
 #include "physics/wall_set.hpp"
@@ -282,13 +284,9 @@ void read_breakwater(TomlSection sec, Case& c) {
                                           "geometry.wall '{}' already", w.where, w.name));
     }
   }
-  // The mound: up the slope and along the berm to the face (fluid above, on the left going +x).
-  c.walls.push_back({"mound", {{b.toe_x, b.bed_z}, {b.slope_top_x(), b.berm_z()}, {b.face_x, b.berm_z()}}, false, b.where});
-  c.walls.back().type = b.wall_type;
-  // The caisson: up its face and along its crest to the back edge. Its back face is never wetted (beyond
-  // the back edge is the lee, where overtopping water leaves), so it is not drawn.
-  c.walls.push_back({"caisson", {{b.face_x, b.berm_z()}, {b.face_x, b.crest_z}, {b.back_x(), b.crest_z}}, false, b.where});
-  c.walls.back().type = b.wall_type;
+  // The case's walls are those of the scene for everything read after this (the depth, the gauges' and the
+  // probes' range, the regions' checks): the geometry builder draws the breakwater's.
+  for (WallSpec& w : breakwater_walls(b)) c.walls.push_back(std::move(w));
   c.breakwater = b;
 }
 
@@ -388,27 +386,57 @@ void read_wavemaker(TomlSection sec, Case& c) {
   c.wavemaker = w;
 }
 
+// The walls' bounding box: x_lo, z_lo, x_hi, z_hi [m].
+std::array<double, 4> walls_box(const Case& c) {
+  std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
+  for (const WallSpec& w : c.walls) {
+    for (const Point& p : w.points) {
+      box[0] = std::min(box[0], p[0]);
+      box[1] = std::min(box[1], p[1]);
+      box[2] = std::max(box[2], p[0]);
+      box[3] = std::max(box[3], p[1]);
+    }
+  }
+  return box;
+}
+
+// The name of the k-th probe of a kind (a CSV column): given, or the prefix and k + 1; unique among `taken`.
+template <class Spec>
+std::string probe_name(TomlSection& sec, const std::vector<Spec>& taken, const char* prefix, const char* kind) {
+  std::string name = sec.text("name", fmt::format("{}{}", prefix, taken.size() + 1));
+  sec.check(!name.empty() && name.find_first_of(",\"\n") == std::string::npos, "name",
+            "must be a non-empty name without commas or quotes (it is a CSV column)");
+  for (const Spec& other : taken) {
+    sec.check(other.name != name, "name", fmt::format("'{}' is already the name of another {}", name, kind));
+  }
+  return name;
+}
+
 void read_gauges(std::vector<TomlSection> secs, Case& c) {
+  const std::array<double, 4> box = walls_box(c);
   for (TomlSection& g : secs) {
     GaugeSpec spec;
     spec.where = g.where();
-    spec.name = g.text("name", fmt::format("G{}", c.gauges.size() + 1));
-    g.check(!spec.name.empty() && spec.name.find_first_of(",\"\n") == std::string::npos, "name",
-            "must be a non-empty name without commas or quotes (it is a CSV column)");
-    for (const GaugeSpec& other : c.gauges) {
-      g.check(other.name != spec.name, "name", fmt::format("'{}' is already the name of another gauge", spec.name));
-    }
+    spec.name = probe_name(g, c.gauges, "G", "gauge");
     spec.x = g.real("x");
-    double x_lo = 1e300, x_hi = -1e300;
-    for (const WallSpec& w : c.walls) {
-      for (const Point& p : w.points) {
-        x_lo = std::min(x_lo, p[0]);
-        x_hi = std::max(x_hi, p[0]);
-      }
-    }
-    g.check(spec.x > x_lo && spec.x < x_hi, "x", fmt::format("{} m is outside the walls ({} to {} m)", spec.x, x_lo, x_hi));
+    g.check(spec.x > box[0] && spec.x < box[2], "x", fmt::format("{} m is outside the walls ({} to {} m)", spec.x, box[0], box[2]));
     g.finish();
     c.gauges.push_back(std::move(spec));
+  }
+}
+
+void read_pressure_probes(std::vector<TomlSection> secs, Case& c) {
+  const std::array<double, 4> box = walls_box(c);
+  for (TomlSection& g : secs) {
+    PressureProbeSpec spec;
+    spec.where = g.where();
+    spec.name = probe_name(g, c.pressure_probes, "P", "pressure probe");
+    spec.x = g.real("x");
+    g.check(spec.x >= box[0] && spec.x <= box[2], "x", fmt::format("{} m is outside the walls ({} to {} m)", spec.x, box[0], box[2]));
+    spec.z = g.real("z");
+    g.check(spec.z >= box[1] && spec.z <= box[3], "z", fmt::format("{} m is outside the walls ({} to {} m)", spec.z, box[1], box[3]));
+    g.finish();
+    c.pressure_probes.push_back(std::move(spec));
   }
 }
 
@@ -483,6 +511,7 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
   read_monitor(root.table("monitor"), c);
   if (root.has("wavemaker")) read_wavemaker(root.table("wavemaker"), c);
   read_gauges(root.tables("gauge", false), c);
+  read_pressure_probes(root.tables("pressure_probe", false), c);
   read_time(root.table("time", true), c);
   root.finish();
   return c;

@@ -64,10 +64,17 @@ struct GaugeSpec {
   std::string where;
 };
 
+// A pressure probe: the pressure a transducer at (x, z) reads (physics/point_pressure.hpp).
+struct PressureProbeSpec {
+  std::string name;
+  double x = 0, z = 0;        // [m]
+  std::string where;
+};
+
 // A composite breakwater (DESIGN.md §4) on the flume's bed: an impermeable mound (seaward slope from the
-// toe, then a horizontal berm) and a caisson. The builder draws its walls (walls_of); the caisson's face
-// carries the force integrators. Water that passes the caisson's back edge has overtopped it: it leaves
-// the computation there and is counted.
+// toe, then a horizontal berm) and a caisson. The geometry builder draws its walls (breakwater_walls,
+// io/geometry.hpp); the caisson's face carries the force integrators. Water that passes the caisson's
+// back edge has overtopped it: it leaves the computation there and is counted.
 struct BreakwaterSpec {
   double bed_z = 0;             // the bed the mound stands on [m]
   double toe_x = 0;             // foot of the seaward slope [m]
@@ -112,6 +119,7 @@ struct Case {
   std::optional<WavemakerSpec> wavemaker;
   std::optional<BreakwaterSpec> breakwater;  // its walls are in `walls` too (named "mound" and "caisson")
   std::vector<GaugeSpec> gauges;
+  std::vector<PressureProbeSpec> pressure_probes;
   double headroom = 0;      // height of the domain above the walls before particles are lost [m]
   double t_end = 0;         // [s]
   double snapshot_interval = 0;  // [s], 0 = none

@@ -26,7 +26,7 @@
 #include "core/error.hpp"
 #include "core/particles.hpp"
 #include "core/stepper.hpp"
-#include "io/run.hpp"
+#include "io/build_id.hpp"
 
 namespace wavesph {
 

@@ -377,25 +377,13 @@ double bed_z_at(const std::vector<WallSpec>& walls, double x, double z_top) {
   return bed;
 }
 
-Scene build_scene(const Case& c) {
-  Scene sc;
-  sc.sph = c.sph;
-  check_particle_count(c);
-  const Box box = walls_box(c);
-  const double dx = c.sph.dx;
-  const double z_bed = c.z_bed();
-  const double z_swl = c.z_swl();
-  sc.sph.z_swl = z_swl;
-  sc.sph.depth = c.depth();
-  if (!(sc.sph.depth > 0)) {
-    throw InputError(fmt::format("{}: geometry.fluid: the fluid's top ({} m) is not above the lowest wall "
-                                 "point ({} m)", c.file, z_swl, z_bed));
-  }
-  sc.sph.c0 = c.sph.sound_coef * std::sqrt(c.gravity * sc.sph.depth);
-  const TaitEos eos(c.sph.rho0, sc.sph.c0);
+namespace {
 
-  // The walls as their particles stand: a dummy wall's axis-aligned segments on the lattice.
-  const std::vector<WallSpec> walls = dummy_walls_on_lattice(c.walls, dx);
+// The walls as their particles stand: a dummy wall's axis-aligned segments moved onto the lattice; how far
+// a vertex moved, at most, into sc.lattice_shift.
+std::vector<WallSpec> scene_walls(const Case& c, Scene& sc) {
+  const double dx = c.sph.dx;
+  std::vector<WallSpec> walls = dummy_walls_on_lattice(c.walls, dx);
   for (std::size_t iw = 0; iw < walls.size(); ++iw) {
     for (std::size_t k = 0; k < walls[iw].points.size(); ++k) {
       const Point& a = walls[iw].points[k];
@@ -404,9 +392,13 @@ Scene build_scene(const Case& c) {
       if (moved > 1e-6 * dx) sc.lattice_shift = std::max(sc.lattice_shift, moved);  // not a rounding
     }
   }
+  return walls;
+}
 
-  // Fluid: lattice points i·dx, j·dx inside each region, at least dx/2 from every wall (so exactly dx from
-  // a dummy wall's axis-aligned rows).
+// Fluid: lattice points i·dx, j·dx inside each region, at least dx/2 from every wall (so exactly dx from
+// a dummy wall's axis-aligned rows), at the hydrostatic density below the region's top.
+void add_fluid(const Case& c, const std::vector<WallSpec>& walls, const Box& box, const TaitEos& eos, Scene& sc) {
+  const double dx = c.sph.dx;
   const double tol = 1e-9 * dx;
   std::vector<Point> placed;
   for (const FluidSpec& f : c.fluids) {
@@ -465,8 +457,13 @@ Scene build_scene(const Case& c) {
   if (std::adjacent_find(cells.begin(), cells.end()) != cells.end()) {
     throw InputError(fmt::format("{}: geometry.fluid: two fluid regions overlap", c.file));
   }
-  sc.n_fluid = sc.particles.size();
+}
 
+// The wall particles of every wall (`walls` as they stand, c.walls as drawn): a row at the wall's spacing,
+// the paddle's and the caisson's of their kinds; behind a dummy wall its layers, on a repulsive wall the
+// depth factor of its type.
+void add_walls(const Case& c, const std::vector<WallSpec>& walls, Scene& sc) {
+  const double dx = c.sph.dx;
   const double wall_mass = c.sph.rho0 * dx * dx;
   PlacedWallPoints dummy_points(0.5 * std::min(dx, c.wall_spacing));
   for (std::size_t iw = 0; iw < walls.size(); ++iw) {
@@ -486,39 +483,69 @@ Scene build_scene(const Case& c) {
     for (std::size_t k = first; k < sc.particles.size(); ++k) {
       // ε(z) is the larger of wall_eps_z and, where wall_eps_p = 1, the pressure's factor
       // (pressure_depth_factor): "pressure_only" keeps of the still-water factor only its surface value.
-      const double still_water = wall_depth_factor(sc.particles.z[k], z_swl, sc.sph.depth);
+      const double still_water = wall_depth_factor(sc.particles.z[k], sc.sph.z_swl, sc.sph.depth);
       sc.particles.wall_eps_z[k] = w.depth_factor == F::kNone           ? 1.0
                                    : w.depth_factor == F::kPressureOnly ? kSurfaceDepthFactor
                                                                         : still_water;
       sc.particles.wall_eps_p[k] = follows_pressure ? 1.0 : 0.0;
     }
   }
-  sc.n_wall = sc.particles.size() - sc.n_fluid;
+}
 
-  if (c.wavemaker) sc.piston = piston_params(c, sc.sph, box.x_lo);
-
-  const double margin = 2.0 * c.sph.h;
-  sc.grid = wcsph_grid(box.x_lo - margin, box.z_lo - margin, box.x_hi + margin,
-                       box.z_hi + c.headroom, c.sph.h);
-  if (c.breakwater) {
-    const BreakwaterSpec& b = *c.breakwater;
-    sc.grid.x_sink = b.back_x();
-    // The face's foot where its wall particles stand (a dummy caisson's, moved onto the lattice): the first
-    // point of the caisson's wall (case_file.cpp draws it from the foot up the face).
-    Point foot{b.face_x, b.berm_z()};
-    for (const WallSpec& w : walls) {
-      if (w.name == "caisson") foot = w.points.front();
-    }
-    sc.caisson = CaissonFace{foot[0], foot[1], b.crest_z, 0.5 * dx, b.l_int, b.d_int, b.dy};
-    for (const BreakwaterSpec::Volumes& v : b.variants) {
-      sc.caisson_variants.push_back({foot[0], foot[1], b.crest_z, 0.5 * dx, v.l_int, v.d_int, v.dy});
-    }
-    // The caisson stands on the berm: its base is as deep as the berm (h′ = d).
-    const double over_berm = z_swl - b.berm_z();
-    sc.section = BreakwaterSection{.h = sc.sph.depth, .d = over_berm, .h_prime = over_berm, .h_c = b.crest_z - z_swl,
-                                   .B_M = b.berm_width, .mound_height = b.mound_height, .cot_slope = b.cot_slope()};
-    sc.berm_width = b.berm_at_mid_mound ? BermWidth::kEquivalent : BermWidth::kCrest;
+// The breakwater's part of the scene: the sink behind the caisson, the caisson's face where the force is
+// measured (and its variants), the section the formulas see.
+void add_breakwater(const BreakwaterSpec& b, const std::vector<WallSpec>& walls, Scene& sc) {
+  sc.grid.x_sink = b.back_x();
+  // The face's foot where its wall particles stand (a dummy caisson's, moved onto the lattice): the first
+  // point of the caisson's wall (breakwater_walls draws it from the foot up the face).
+  Point foot{b.face_x, b.berm_z()};
+  for (const WallSpec& w : walls) {
+    if (w.name == "caisson") foot = w.points.front();
   }
+  const double half_dx = 0.5 * sc.sph.dx;
+  sc.caisson = CaissonFace{foot[0], foot[1], b.crest_z, half_dx, b.l_int, b.d_int, b.dy};
+  for (const BreakwaterSpec::Volumes& v : b.variants) {
+    sc.caisson_variants.push_back({foot[0], foot[1], b.crest_z, half_dx, v.l_int, v.d_int, v.dy});
+  }
+  // The caisson stands on the berm: its base is as deep as the berm (h′ = d).
+  const double over_berm = sc.sph.z_swl - b.berm_z();
+  sc.section = BreakwaterSection{.h = sc.sph.depth, .d = over_berm, .h_prime = over_berm,
+                                 .h_c = b.crest_z - sc.sph.z_swl, .B_M = b.berm_width,
+                                 .mound_height = b.mound_height, .cot_slope = b.cot_slope()};
+  sc.berm_width = b.berm_at_mid_mound ? BermWidth::kEquivalent : BermWidth::kCrest;
+}
+
+}  // namespace
+
+std::vector<WallSpec> breakwater_walls(const BreakwaterSpec& b) {
+  std::vector<WallSpec> walls;
+  walls.push_back({"mound", {{b.toe_x, b.bed_z}, {b.slope_top_x(), b.berm_z()}, {b.face_x, b.berm_z()}}, false, b.where});
+  walls.push_back({"caisson", {{b.face_x, b.berm_z()}, {b.face_x, b.crest_z}, {b.back_x(), b.crest_z}}, false, b.where});
+  for (WallSpec& w : walls) w.type = b.wall_type;
+  return walls;
+}
+
+Scene build_scene(const Case& c) {
+  Scene sc;
+  sc.sph = c.sph;
+  check_particle_count(c);
+  const Box box = walls_box(c);
+  sc.sph.z_swl = c.z_swl();
+  sc.sph.depth = c.depth();
+  if (!(sc.sph.depth > 0)) {
+    throw InputError(fmt::format("{}: geometry.fluid: the fluid's top ({} m) is not above the lowest wall "
+                                 "point ({} m)", c.file, sc.sph.z_swl, c.z_bed()));
+  }
+  sc.sph.c0 = c.sph.sound_coef * std::sqrt(c.gravity * sc.sph.depth);
+  const std::vector<WallSpec> walls = scene_walls(c, sc);
+  add_fluid(c, walls, box, TaitEos(c.sph.rho0, sc.sph.c0), sc);
+  sc.n_fluid = sc.particles.size();
+  add_walls(c, walls, sc);
+  sc.n_wall = sc.particles.size() - sc.n_fluid;
+  if (c.wavemaker) sc.piston = piston_params(c, sc.sph, box.x_lo);
+  const double margin = 2.0 * c.sph.h;
+  sc.grid = wcsph_grid(box.x_lo - margin, box.z_lo - margin, box.x_hi + margin, box.z_hi + c.headroom, c.sph.h);
+  if (c.breakwater) add_breakwater(*c.breakwater, walls, sc);
   return sc;
 }
 

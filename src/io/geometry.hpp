@@ -32,6 +32,12 @@ struct Scene {
 
 Scene build_scene(const Case& c);
 
+// The walls of a composite breakwater, named "mound" and "caisson", of its wall type: the mound up the
+// slope from the toe and along the berm to the face (fluid above, on the left going +x); the caisson up
+// its face from the berm and along its crest to the back edge. The back face is never wetted (beyond the
+// back edge is the lee, where overtopping water leaves), so it is not drawn.
+std::vector<WallSpec> breakwater_walls(const BreakwaterSpec& b);
+
 // The particles build_scene would make, estimated from above before any is made: each fluid region's area
 // over dx² (a below_level region's box within the walls) and the walls' length over Δb, times their rows.
 double particle_estimate(const Case& c);

@@ -20,6 +20,7 @@ using hdf5::native_type;
 
 template <class T>
 std::string xdmf_type() {
+  if constexpr (std::is_enum_v<T>) return xdmf_type<std::underlying_type_t<T>>();
   if constexpr (std::is_same_v<T, double>) return "NumberType=\"Float\" Precision=\"8\"";
   if constexpr (std::is_same_v<T, std::uint32_t>) return "NumberType=\"UInt\" Precision=\"4\"";
   if constexpr (std::is_same_v<T, std::uint8_t>) return "NumberType=\"UChar\" Precision=\"1\"";

@@ -12,9 +12,10 @@
 
 namespace wavesph::hdf5 {
 
-// The HDF5 memory type of a field's element type.
+// The HDF5 memory type of a field's element type; an enum's is its underlying integer's (Kind: a byte).
 template <class T>
 hid_t native_type() {
+  if constexpr (std::is_enum_v<T>) return native_type<std::underlying_type_t<T>>();
   if constexpr (std::is_same_v<T, double>) return H5T_NATIVE_DOUBLE;
   if constexpr (std::is_same_v<T, std::uint64_t>) return H5T_NATIVE_UINT64;
   if constexpr (std::is_same_v<T, std::uint32_t>) return H5T_NATIVE_UINT32;

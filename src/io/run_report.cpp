@@ -32,13 +32,12 @@ std::string stats_row(const std::string& label, const PeakStats& s) {
                      num(s.max, 1), num(s.min, 1));
 }
 
-// The formulas block: the marked place of breakwater_formulas() in summary.md (in summary.json: formulas_json,
-// io/report_text.hpp).
+// The formulas block of a run with a [breakwater]: breakwater_formulas() in summary.md (in summary.json:
+// formulas_json, io/report_text.hpp).
 std::string formulas_markdown(const std::optional<FormulaComparison>& f, const RunAnalysis& r) {
   std::string s = "## Formulas and loading regime\n\n";
   if (!f) {
-    return s + "Not available in this build: the PROVERBS regime and the Goda / Goda–Takahashi forces join "
-               "this report with src/physics/breakwater_formulas.* (DESIGN.md §4).\n\n";
+    return s + "Not available: the scene gives no breakwater section for the formulas (io/geometry.hpp).\n\n";
   }
   s += fmt::format("PROVERBS regime: **{}** with the target height H = {} m, **{}** with the measured height "
                    "H = {} m (h_b* = {}, H_s* = {}, B* = {}).\n\n",
@@ -69,36 +68,20 @@ std::string rule_text(const RunAnalysis& r) {
       p.min_separation, p.min_prominence, r.options.t_from);
 }
 
-std::string run_markdown(const RunAnalysis& r) {
-  std::size_t counted = 0;
-  for (const WaveRow& w : r.waves) counted += w.counted;
-  std::string s = fmt::format("# Analysis of {}\n\nRun directory `{}`.\n\n", r.name, r.dir);
-  s += fmt::format("Target wave: H = {} m, T = {:g} s in d = {} m; L = {} m (linear theory).\n", num(r.height, 4),
-                   r.period, num(r.depth, 4), num(r.length, 4));
-  if (r.breakwater) {
-    const BreakwaterSpec& b = *r.breakwater;
-    s += fmt::format("Breakwater: mound toe x = {} m, mound height {} m, berm {} m, caisson face x = {} m, crest "
-                     "z = {} m; control volumes l_int = {} m, d_int = {} m, dy = {} m.\n",
-                     sig(b.toe_x), sig(b.mound_height), sig(b.berm_width), sig(b.face_x),
-                     sig(b.crest_z), sig(b.l_int), sig(b.d_int), sig(b.dy));
-  }
-  s += fmt::format("Force series: {} samples every {:.4g} s, t = {:g} to {:g} s; {} whole waves, {} from t = {:g} s "
-                   "in the statistics.\n\n",
-                   r.samples, r.dt, r.t_first, r.t_last, r.waves.size(), counted, r.options.t_from);
-  if (!r.warnings.empty()) {
-    s += "## Warnings\n\n";
-    for (const std::string& w : r.warnings) s += fmt::format("- {}\n", w);
-    s += "\n";
-  }
-
-  s += "## Horizontal force on the caisson [N/m]\n\n| | waves | mean | std | max | min |\n|---|---|---|---|---|---|\n";
+// The caisson force's statistics.
+std::string force_markdown(const RunAnalysis& r) {
+  std::string s = "## Horizontal force on the caisson [N/m]\n\n| | waves | mean | std | max | min |\n|---|---|---|---|---|---|\n";
   s += stats_row("F1, control volume", r.cv.f1) + stats_row("F2, control volume", r.cv.f2);
   if (r.has_wall) s += stats_row("F1, wall reaction", r.wall.f1) + stats_row("F2, wall reaction", r.wall.f2);
   s += stats_row("raw maximum per wave, control volume", r.cv.raw_max);
   s += "\nF1, F2 from the filtered series (the raw impact peaks are higher and shorter); one row per wave in "
        "`waves.csv`.\n\n";
+  return s;
+}
 
-  s += "## Wave heights at the gauges (zero up-crossing)\n\n";
+// The wave heights at the gauges and the incident and reflected waves (a run with a wavemaker).
+std::string gauges_markdown(const RunAnalysis& r) {
+  std::string s = "## Wave heights at the gauges (zero up-crossing)\n\n";
   if (r.gauges.empty()) {
     s += "No gauges (series/gauges.csv).\n\n";
   } else {
@@ -129,7 +112,69 @@ std::string run_markdown(const RunAnalysis& r) {
       s += "\n";
     }
   }
+  return s;
+}
 
+// The gauges' level ranges (a run without a wavemaker).
+std::string levels_markdown(const RunAnalysis& r) {
+  std::string s = "## Free surface at the gauges\n\nη = z_s − d [m]; the series in `series/gauges.csv`.\n\n"
+                  "| gauge | x [m] | η min | η max | η at the end |\n|---|---|---|---|---|\n";
+  for (const GaugeLevels& l : r.levels) {
+    s += fmt::format("| {} | {} | {} | {} | {} |\n", l.name, num(l.x, 3), num(l.min, 4), num(l.max, 4), num(l.last, 4));
+  }
+  return s + "\n";
+}
+
+// The pressure probes' peaks.
+std::string probes_markdown(const RunAnalysis& r) {
+  const double scale = r.rho0 * r.gravity * r.depth;
+  std::string s = fmt::format(
+      "## Pressure probes\n\nThe kernel-weighted pressure of the fluid around each point (src/physics/"
+      "point_pressure.hpp), sampled every output time (`series/pressure_probes.csv`, plot `pressure_probes.png`); "
+      "ρ0 g d = {} Pa.\n\n| probe | x [m] | z [m] | P max [Pa] | at t [s] | P max / (ρ0 g d) | P at the end [Pa] |\n"
+      "|---|---|---|---|---|---|---|\n",
+      num(scale, 1));
+  for (const ProbePeak& p : r.pressure_probes) {
+    s += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", p.name, num(p.x, 4), num(p.z, 4), num(p.max, 1),
+                     num(p.t_max, 4), num(p.max / scale, 3), num(p.last, 1));
+  }
+  return s + "\n";
+}
+
+std::string run_markdown(const RunAnalysis& r) {
+  std::size_t counted = 0;
+  for (const WaveRow& w : r.waves) counted += w.counted;
+  std::string s = fmt::format("# Analysis of {}\n\nRun directory `{}`.\n\n", r.name, r.dir);
+  if (r.has_wave) {
+    s += fmt::format("Target wave: H = {} m, T = {:g} s in d = {} m; L = {} m (linear theory).\n", num(r.height, 4),
+                     r.period, num(r.depth, 4), num(r.length, 4));
+  } else {
+    s += fmt::format("No wavemaker; still-water depth d = {} m (the highest top of the fluid).\n", num(r.depth, 4));
+  }
+  if (r.breakwater) {
+    const BreakwaterSpec& b = *r.breakwater;
+    s += fmt::format("Breakwater: mound toe x = {} m, mound height {} m, berm {} m, caisson face x = {} m, crest "
+                     "z = {} m; control volumes l_int = {} m, d_int = {} m, dy = {} m.\n",
+                     sig(b.toe_x), sig(b.mound_height), sig(b.berm_width), sig(b.face_x),
+                     sig(b.crest_z), sig(b.l_int), sig(b.d_int), sig(b.dy));
+  }
+  if (r.has_force) {
+    s += fmt::format("Force series: {} samples every {:.4g} s, t = {:g} to {:g} s; {} whole waves, {} from t = {:g} s "
+                     "in the statistics.\n",
+                     r.samples, r.dt, r.t_first, r.t_last, r.waves.size(), counted, r.options.t_from);
+  }
+  s += "\n";
+  if (!r.warnings.empty()) {
+    s += "## Warnings\n\n";
+    for (const std::string& w : r.warnings) s += fmt::format("- {}\n", w);
+    s += "\n";
+  }
+
+  if (r.has_force) s += force_markdown(r);
+  if (r.has_wave) s += gauges_markdown(r);
+  else if (!r.levels.empty()) s += levels_markdown(r);
+  if (!r.pressure_probes.empty()) s += probes_markdown(r);
+  if (!r.has_force) return s;  // the rest is of the caisson force
   s += "## Overtopping\n\n";
   if (r.has_overtopping) {
     s += fmt::format("Total {} m²/m at the end of the series; {} m²/m over the counted waves, {} m²/m per wave.\n\n",
@@ -154,7 +199,7 @@ std::string run_markdown(const RunAnalysis& r) {
   } else {
     s += "No pressure series (series/caisson_pressure.csv).\n\n";
   }
-  s += formulas_markdown(r.formulas, r);
+  if (r.breakwater) s += formulas_markdown(r.formulas, r);
   if (!r.variants.empty()) {
     s += "## Sensitivity to the control volumes\n\nThe force of other control volumes "
          "(`[[breakwater.force.variant]]`, depth l_int, height d_int, element dy in m), cut into the same waves:\n\n";
@@ -177,9 +222,14 @@ std::string run_json(const RunAnalysis& r) {
   JsonWriter j;
   j.begin_object();
   j.begin_object("run").field("dir", r.dir).field("name", r.name).end_object();
-  j.begin_object("wave").field("height", r.height).field("period", r.period).field("depth", r.depth);
-  j.field("length", r.length).end_object();
-  j.begin_object("fluid").field("rho0", r.rho0).field("gravity", r.gravity).field("z_swl", r.z_swl).end_object();
+  if (r.has_wave) {
+    j.begin_object("wave").field("height", r.height).field("period", r.period).field("depth", r.depth);
+    j.field("length", r.length).end_object();
+  } else {
+    j.null_field("wave");
+  }
+  j.begin_object("fluid").field("rho0", r.rho0).field("gravity", r.gravity).field("z_swl", r.z_swl);
+  j.field("depth", r.depth).end_object();
   if (r.breakwater) {
     const BreakwaterSpec& b = *r.breakwater;
     j.begin_object("breakwater").field("mound_toe_x", b.toe_x).field("mound_height", b.mound_height);
@@ -199,24 +249,40 @@ std::string run_json(const RunAnalysis& r) {
   std::size_t counted = 0;
   for (const WaveRow& w : r.waves) counted += w.counted;
   j.begin_object("waves").field("whole", r.waves.size()).field("counted", counted).end_object();
-  j.begin_object("force").begin_object("cv");
-  stats_json(j, "F1", r.cv.f1);
-  stats_json(j, "F2", r.cv.f2);
-  stats_json(j, "raw_max", r.cv.raw_max);
-  j.end_object();
-  if (r.has_wall) {
-    j.begin_object("wall");
-    stats_json(j, "F1", r.wall.f1);
-    stats_json(j, "F2", r.wall.f2);
+  if (r.has_force) {
+    j.begin_object("force").begin_object("cv");
+    stats_json(j, "F1", r.cv.f1);
+    stats_json(j, "F2", r.cv.f2);
+    stats_json(j, "raw_max", r.cv.raw_max);
+    j.end_object();
+    if (r.has_wall) {
+      j.begin_object("wall");
+      stats_json(j, "F1", r.wall.f1);
+      stats_json(j, "F2", r.wall.f2);
+      j.end_object();
+    } else {
+      j.null_field("wall");
+    }
     j.end_object();
   } else {
-    j.null_field("wall");
+    j.null_field("force");
   }
-  j.end_object();
   j.begin_array("gauges");
   for (const GaugeHeights& g : r.gauges) {
     j.begin_object().field("name", g.name).field("x", g.x).field("count", g.count).field("H_mean", g.mean);
     j.field("H_std", g.std).field("H_max", g.max).field("T_mean", g.period).end_object();
+  }
+  j.end_array();
+  j.begin_array("levels");
+  for (const GaugeLevels& l : r.levels) {
+    j.begin_object().field("name", l.name).field("x", l.x).field("eta_min", l.min).field("eta_max", l.max);
+    j.field("eta_last", l.last).end_object();
+  }
+  j.end_array();
+  j.begin_array("pressure_probes");
+  for (const ProbePeak& p : r.pressure_probes) {
+    j.begin_object().field("name", p.name).field("x", p.x).field("z", p.z).field("p_max", p.max);
+    j.field("t_max", p.t_max).field("p_last", p.last).end_object();
   }
   j.end_array();
   j.begin_object("incident_reflected").field("separated", r.incident.has_value());
@@ -307,9 +373,14 @@ void write_run_report(const RunAnalysis& r) {
   make_dir(out);
   write_text(out / "summary.md", run_markdown(r));
   write_text(out / "summary.json", run_json(r));
-  write_waves_csv(r, out / "waves.csv");
-  write_force_csv(r, out / "force.csv");
   std::error_code ec;
+  if (r.has_force) {
+    write_waves_csv(r, out / "waves.csv");
+    write_force_csv(r, out / "force.csv");
+  } else {
+    fs::remove(out / "waves.csv", ec);
+    fs::remove(out / "force.csv", ec);
+  }
   if (!r.f1_profiles.empty()) write_profiles_csv(r, out / "pressure_F1.csv");
   else fs::remove(out / "pressure_F1.csv", ec);
 }

@@ -1,8 +1,10 @@
 // The report of one run that `wavesph analyze DIR` writes, from its analysis (analysis/run_analysis.hpp).
 //
 // Writes DIR/report/ (replacing an earlier report):
-//   summary.md, summary.json       the statistics, the heights, the overtopping, the pressure profile at
-//                                  the largest F1, the formulas block, the rule used
+//   summary.md, summary.json       the statistics, the heights (or the levels of a run without a
+//                                  wavemaker), the pressure probes' peaks, the overtopping, the pressure
+//                                  profile at the largest F1, the formulas block, the rule used
+//   with a caisson force series:
 //   waves.csv                      one row per whole wave of the series (nan = absent): index, t_start,
 //                                  t_end, counted (1 if t_start ≥ --from), F1, t_F1, F2, t_F2, F_max_raw,
 //                                  F1_wall, F2_wall, overtopping

@@ -28,7 +28,7 @@ double ControlVolumeIntegrator::evaluate(const Particles& s, std::vector<double>
   const double z0 = z_.front();
   const std::ptrdiff_t n_el = static_cast<std::ptrdiff_t>(z_.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid) || s.x[i] < x_lo || s.x[i] > x_hi) continue;
+    if (s.kind[i] != Kind::kFluid || s.x[i] < x_lo || s.x[i] > x_hi) continue;
     // The elements whose volume [z_e − d_int/2, z_e + d_int/2) holds z.
     const double z = s.z[i];
     const auto e_lo = std::max<std::ptrdiff_t>(0, static_cast<std::ptrdiff_t>(std::ceil((z - half - z0) / dy_)));
@@ -54,7 +54,7 @@ double ControlVolumeIntegrator::evaluate(const Particles& s, std::vector<double>
 double caisson_wall_reaction(const Particles& s) {
   double f = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid)) f -= s.m[i] * s.ax_caisson[i];
+    if (s.kind[i] == Kind::kFluid) f -= s.m[i] * s.ax_caisson[i];
   }
   return f;
 }

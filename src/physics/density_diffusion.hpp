@@ -67,11 +67,10 @@ class DensityDiffusion {
   template <class Kernel>
   void compute(const Particles& s, const CellIndex& cells, const Kernel& kernel, const TaitEos& eos) {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-    constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
     rho_dyn_.resize(s.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      rho_dyn_[i] = s.kind[i] == kFluid ? s.rho[i] - eos.density(rho0_g_ * (z_swl_ - s.z[i])) : 0.0;
+      rho_dyn_[i] = s.kind[i] == Kind::kFluid ? s.rho[i] - eos.density(rho0_g_ * (z_swl_ - s.z[i])) : 0.0;
     }
     if (!renormalised_) return;
     grad_x_.resize(s.size());
@@ -105,7 +104,7 @@ class DensityDiffusion {
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
       grad_x_[i] = grad_z_[i] = 0.0;
-      if (s.kind[i] != kFluid) continue;
+      if (s.kind[i] != Kind::kFluid) continue;
       const Moments& m = sums[i];
       const double det = m.m_xx * m.m_zz - m.m_xz * m.m_xz;
       if (det <= kMinDet) continue;

@@ -52,7 +52,7 @@ Diagnostics compute_diagnostics(const Particles& s, double gravity, double rho0,
     d.rho_max = d.x_max = d.z_max = -kInf;
     double v2_max = -1;  // so that the first fluid particle is the fastest so far, even at rest
     for (std::size_t i = n * k / kChunks, end = n * (k + 1) / kChunks; i < end; ++i) {
-      const bool fluid = s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid);
+      const bool fluid = s.kind[i] == Kind::kFluid;
       d.n_fluid += fluid;
       d.n_wall += !fluid;
       const double vx = s.vx[i], vz = s.vz[i], rho = s.rho[i];

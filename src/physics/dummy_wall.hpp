@@ -65,11 +65,9 @@ struct DummyWall {
   void prepare(Particles& s, const CellIndex& cells, const Kernel& kernel, const TaitEos& eos, double piston_ax,
                std::uint8_t type) const {
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
-    constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
-    constexpr std::uint8_t kPiston = static_cast<std::uint8_t>(Kind::kPiston);
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (s.kind[i] == kFluid || s.wall_type[i] != type) continue;
+      if (s.kind[i] == Kind::kFluid || s.wall_type[i] != type) continue;
       const std::size_t w = static_cast<std::size_t>(i);
       double sw = 0, spw = 0, srx = 0, srz = 0, svx = 0, svz = 0;
       for_each_pair(
@@ -91,7 +89,7 @@ struct DummyWall {
       double p = 0;
       double ux = s.vx[w], uz = s.vz[w];
       if (sw > 0.0) {
-        const double ax = s.kind[w] == kPiston ? piston_ax : 0.0;
+        const double ax = s.kind[w] == Kind::kPiston ? piston_ax : 0.0;
         p = (spw + (0.0 - ax) * srx + g * srz) / sw;
         if constexpr (kSlip == Slip::kNo) {
           ux = 2.0 * s.vx[w] - svx / sw;
@@ -137,7 +135,7 @@ struct DummyWall {
     }
     sums.ax += fx;
     sums.az += fz;
-    if (track_caisson && s.kind[j] == static_cast<std::uint8_t>(Kind::kCaisson)) sums.ax_caisson += fx;
+    if (track_caisson && s.kind[j] == Kind::kCaisson) sums.ax_caisson += fx;
     sums.mu_max = std::max(sums.mu_max, p.mu(h, a.rho));
   }
 };

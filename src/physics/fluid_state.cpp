@@ -9,7 +9,7 @@ void update_pressure(Particles& s, const TaitEos& eos) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    if (s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid)) {
+    if (s.kind[i] == Kind::kFluid) {
       const double rho = s.rho[i];
       s.p[i] = eos.pressure(rho);
       s.c[i] = eos.sound_speed(rho);

@@ -36,7 +36,7 @@ double surface_level(const Particles& s, const CellIndex& cells, const Kernel& k
     for (int jz = 0; jz < g.nz; ++jz) {
       const int c = jz * g.nx + jx;
       for (std::uint32_t j = cells.begin(c), e = cells.end(c); j < e; ++j) {
-        if (s.kind[j] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
+        if (s.kind[j] != Kind::kFluid) continue;
         const double dx = s.x[j] - x_g;
         if (std::abs(dx) >= two_h) continue;
         near.push_back({dx * dx, s.z[j], s.m[j] / s.rho[j]});

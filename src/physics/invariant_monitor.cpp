@@ -58,7 +58,7 @@ std::vector<NumericalEvent> InvariantMonitor::check(const Particles& s, const Cl
     NumericalEvent e = event_at("non_finite", true, s, i, clock, std::numeric_limits<double>::quiet_NaN(), 0);
     e.message = fmt::format(
         "{} {} is not finite: x = {}, z = {}, vx = {}, vz = {}, rho = {}. Likely cause: a time step too long for "
-        "the forces; lower numerics.cfl", s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid) ? "fluid" : "wall",
+        "the forces; lower numerics.cfl", s.kind[i] == Kind::kFluid ? "fluid" : "wall",
         where(s, i, clock), s.x[i], s.z[i], s.vx[i], s.vz[i], s.rho[i]);
     throw NumericalFailure(std::move(e));
   }

@@ -43,7 +43,7 @@ class KernelCorrection {
 
   // Whether particle i is corrected when the correction starts at x_min: fluid at x ≥ x_min.
   static bool corrects(const Particles& s, std::size_t i, double x_min) {
-    return s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid) && s.x[i] >= x_min;
+    return s.kind[i] == Kind::kFluid && s.x[i] >= x_min;
   }
 
   // c_a of every particle (1 where `corrects` is false), from the current positions and densities. Each

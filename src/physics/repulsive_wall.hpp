@@ -105,7 +105,7 @@ struct RepulsiveWall {
       const double f = magnitude(psi, w.xi, w.db, a.c, eps_z, dvx * nx + dvz * nz, vk2);
       sums.ax += f * nx;
       sums.az += f * nz;
-      if (track_caisson && s.kind[j] == static_cast<std::uint8_t>(Kind::kCaisson)) sums.ax_caisson += f * nx;
+      if (track_caisson && s.kind[j] == Kind::kCaisson) sums.ax_caisson += f * nx;
       if (viscosity.nu0 > 0.0 && q.r2 < two_h * two_h) {
         // Laminar in form; a wall particle has mass ρ0·dx² and density ρ0.
         const double lam = viscosity.coefficient(s.m[j], kernel.f(std::sqrt(q.r2)), q.r2, a.rho, s.rho[j]);

@@ -34,7 +34,6 @@ void shepard_filter(Particles& s, const CellIndex& cells, const Kernel& kernel, 
                     ShepardScratch& scratch) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
   const double four_h2 = 4.0 * kernel.h() * kernel.h();
-  constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
   std::vector<ShepardScratch::Sums>& sums = scratch.sums;
   sums.assign(s.size(), {});
   auto inside = [&](std::size_t i) { return region.contains(s.x[i], s.z[i]); };
@@ -69,7 +68,7 @@ void shepard_filter(Particles& s, const CellIndex& cells, const Kernel& kernel, 
   rho_new.resize(s.size());
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
-    const bool filtered = s.kind[i] == kFluid && inside(static_cast<std::size_t>(i));
+    const bool filtered = s.kind[i] == Kind::kFluid && inside(static_cast<std::size_t>(i));
     rho_new[i] = filtered ? sums[i].num / sums[i].den : s.rho[i];
   }
   s.rho.swap(rho_new);

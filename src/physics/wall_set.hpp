@@ -84,7 +84,7 @@ inline constexpr std::uint8_t kRepulsiveWallType = 0;
 inline unsigned wall_types_present(const Particles& s) {
   unsigned bits = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) bits |= 1u << s.wall_type[i];
+    if (s.kind[i] != Kind::kFluid) bits |= 1u << s.wall_type[i];
   }
   return bits;
 }

@@ -94,7 +94,6 @@ class WcsphForces {
     PhaseTimer pairs(res.pair_seconds);
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
     const double h = prm_.h, four_h2 = 4.0 * h * h;
-    constexpr std::uint8_t kFluid = static_cast<std::uint8_t>(Kind::kFluid);
     sums_.resize(s.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) sums_[i] = ParticleSums{};
@@ -106,7 +105,7 @@ class WcsphForces {
     std::int64_t leaked = std::numeric_limits<std::int64_t>::max();
 #pragma omp parallel for schedule(static) reduction(min : dt_f, dt_cv, leaked)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (s.kind[i] != kFluid) {
+      if (s.kind[i] != Kind::kFluid) {
         if constexpr (Viscosity::kNeedsSps) s.tau_new_xx[i] = s.tau_new_xz[i] = s.tau_new_zz[i] = 0.0;
         continue;
       }

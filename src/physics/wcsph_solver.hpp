@@ -20,6 +20,7 @@
 #include "core/stepper.hpp"
 #include "physics/free_surface.hpp"
 #include "physics/piston.hpp"
+#include "physics/point_pressure.hpp"
 #include "physics/shepard_filter.hpp"
 #include "physics/wcsph_forces.hpp"
 
@@ -39,7 +40,7 @@ class WcsphSolver final : public Stepper {
               std::optional<Piston> piston)
       : s_(std::move(particles)), prm_(prm), forces_(prm, visc), grid_(grid), piston_(std::move(piston)) {
     verlet_ = prm.integrator == Integrator::kVerlet;
-    forces_.track_caisson(std::find(s_.kind.begin(), s_.kind.end(), static_cast<std::uint8_t>(Kind::kCaisson)) !=
+    forces_.track_caisson(std::find(s_.kind.begin(), s_.kind.end(), Kind::kCaisson) !=
                           s_.kind.end());
     forces_.wall_types(wall_types_present(s_));
     // So that surface_level can be asked before the first step; refuses an escaped particle. What it
@@ -66,6 +67,9 @@ class WcsphSolver final : public Stepper {
   // cells around a point still hold all within 2h.
   double surface_level(double x) const override {
     return wavesph::surface_level(s_, cells_, forces_.kernel(), x, gauge_buf_);
+  }
+  double pressure_at(double x, double z) const override {
+    return point_pressure(s_, cells_, forces_.kernel(), forces_.eos(), x, z);
   }
   const Piston* piston() const override { return piston_ ? &*piston_ : nullptr; }
   void visit_state(StateVisitor& v) override {
@@ -139,7 +143,7 @@ class WcsphSolver final : public Stepper {
     double d2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : d2)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-      if (s_.kind[i] != static_cast<std::uint8_t>(Kind::kPiston)) continue;
+      if (s_.kind[i] != Kind::kPiston) continue;
       s_.x[i] = x + s_.wall_offset[i];  // the paddle's face, or one of its inner layers
       d2 = std::max(d2, s_.list_distance2(i));
       s_.vx[i] = u;

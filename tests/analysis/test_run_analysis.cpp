@@ -210,9 +210,74 @@ TEST(AnalyzeRun, OneLineErrors) {
                                    "30 s, T = 1.3 s); an earlier --from may find some"),
             std::string::npos)
       << error_of(dir, 40);
+  // A breakwater's run must have its force series; a flume's (no [breakwater]) is analysed without one.
+  const std::string bw = synthetic_run("errors_breakwater", 0.326, 0.12, 1.0, "breakwater/case08.toml");
+  fs::remove(bw + "/series/caisson_force.csv");
+  EXPECT_EQ(error_of(bw), bw + "/series/caisson_force.csv: missing (the caisson force series)");
   fs::remove(dir + "/series/caisson_force.csv");
-  EXPECT_EQ(error_of(dir), dir + "/series/caisson_force.csv: missing (the caisson force series)");
+  EXPECT_EQ(error_of(dir), "");
+  fs::remove(dir + "/series/gauges.csv");
+  EXPECT_EQ(error_of(dir), dir + "/series: nothing to analyse: no caisson force, gauge or pressure probe series");
   for (const std::string& e : {error_of(missing), error_of(dir, 40)}) EXPECT_EQ(e.find('\n'), std::string::npos);
+}
+
+// A run without a caisson force: a flume's gauges give the wave heights as before; a dam break's (no
+// wavemaker) the range of their levels; the pressure probes their peaks; the report has those sections and
+// no force files, and summary.json has null force and wave.
+TEST(AnalyzeRun, GaugesAndPressureProbesOfARunWithoutACaisson) {
+  const std::string flume = synthetic_run("no_caisson_flume");
+  fs::remove(flume + "/series/caisson_force.csv");
+  fs::remove(flume + "/series/caisson_pressure.csv");
+  const RunAnalysis f = analyze_run(flume, {});
+  EXPECT_FALSE(f.has_force);
+  EXPECT_TRUE(f.has_wave);
+  ASSERT_FALSE(f.gauges.empty());
+  for (const GaugeHeights& g : f.gauges) EXPECT_NEAR(g.mean, gauge_height(g.x, 2 * std::numbers::pi / f.length), 2e-3) << g.name;
+
+  // The dam break with a gauge in the column and two probes: P rises to a peak of 5000 Pa at t = 0.43 s
+  // at the first, 4000 Pa at t = 0.5 s at the second, and falls back; η falls from 0 to −0.2 m.
+  const std::string dam = test_dir("no_caisson_dam");
+  const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/dam_break_impact.toml");
+  {
+    std::ofstream(dam + "/case.toml") << resolved_toml(c);
+    CsvSeries p(dam + "/series/pressure_probes.csv", {"t", "P1", "P2", "P3", "P4"});
+    CsvSeries g(dam + "/series/gauges.csv", {"t", "H1"});
+    for (int i = 0; i <= 1000; ++i) {
+      const double t = 1e-3 * i;
+      const auto bump = [&](double t0, double w, double a) { return a * std::exp(-std::pow((t - t0) / w, 2)); };
+      p.row({t, bump(0.43, 0.005, 5000), bump(0.5, 0.02, 4000), 0.0, 100.0});
+      g.row({t, 0.0 - 0.2 * t + 0.0});
+    }
+  }
+  const RunAnalysis d = analyze_run(dam, {});
+  EXPECT_FALSE(d.has_force);
+  EXPECT_FALSE(d.has_wave);
+  EXPECT_DOUBLE_EQ(d.depth, 0.3);
+  ASSERT_EQ(d.pressure_probes.size(), 4u);
+  EXPECT_EQ(d.pressure_probes[0].name, "P1");
+  EXPECT_DOUBLE_EQ(d.pressure_probes[0].x, 1.61);
+  EXPECT_DOUBLE_EQ(d.pressure_probes[0].z, 0.003);
+  EXPECT_NEAR(d.pressure_probes[0].max, 5000, 1e-9);
+  EXPECT_NEAR(d.pressure_probes[0].t_max, 0.43, 1e-12);
+  EXPECT_NEAR(d.pressure_probes[1].max, 4000, 1e-9);
+  EXPECT_NEAR(d.pressure_probes[1].t_max, 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(d.pressure_probes[3].last, 100.0);
+  ASSERT_EQ(d.levels.size(), 1u);
+  EXPECT_DOUBLE_EQ(d.levels[0].x, 0.3);
+  EXPECT_NEAR(d.levels[0].min, -0.2, 1e-12);
+  EXPECT_NEAR(d.levels[0].max, 0.0, 1e-12);
+  EXPECT_TRUE(d.gauges.empty());
+  write_run_report(d);
+  const std::string md = slurp(dam + "/report/summary.md");
+  EXPECT_NE(md.find("| P1 | 1.6100 | 0.0030 | 5000.0 | 0.4300 | 1.699 |"), std::string::npos) << md;  // 5000/(1000·9.81·0.3)
+  EXPECT_NE(md.find("| H1 | 0.300 | -0.2000 | 0.0000 | -0.2000 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("## Horizontal force"), std::string::npos) << md;
+  EXPECT_EQ(md.find("## Formulas"), std::string::npos) << md;
+  EXPECT_FALSE(fs::exists(dam + "/report/force.csv"));
+  EXPECT_FALSE(fs::exists(dam + "/report/waves.csv"));
+  const std::string js = slurp(dam + "/report/summary.json");
+  EXPECT_NE(js.find("\"force\": null"), std::string::npos) << js;
+  EXPECT_NE(js.find("\"wave\": null"), std::string::npos) << js;
 }
 
 // The force series of a synthetic run rewritten with the rows `times` (force_cv 150, force_wall 135).

@@ -29,7 +29,11 @@ for d in 0.326 0.286; do
   expect 0 "results in" -- "$exe" run "$src/cases/flume.toml" -o "$work/run_$d" --max-steps 1 \
     --set resolution.dx=0.05 --set "geometry.fluid[0].level=$d"
 done
-expect 2 "caisson_force.csv: missing" -- "$exe" analyze "$work/run_0.326"
+# Without a caisson (the flume has no [breakwater]) a run is analysed for its gauges; a sweep of such runs
+# is refused (it compares force maxima).
+expect 0 "run_0.326: G1 no waves" -- "$exe" analyze "$work/run_0.326" --no-plots
+[ ! -e "$work/run_0.326/report/force.csv" ] || { echo "FAIL: force.csv without a force series"; fail=1; }
+expect 2 "run_0.326: no caisson force series: a sweep" -- "$exe" analyze "$work/run_0.326" "$work/run_0.286" --no-plots
 one_line
 synthetic_force "$work/run_0.326"
 synthetic_force "$work/run_0.286"

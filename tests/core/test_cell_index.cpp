@@ -37,7 +37,7 @@ TEST(CellIndex, SortMovesEveryField) {
   // Fill each field distinctly, keyed by id (the sort key uses x, z: keep them; they become
   // the list positions).
   std::size_t k = 0;
-  std::map<std::uint32_t, std::uint8_t> kind_of;
+  std::map<std::uint32_t, Kind> kind_of;
   for (std::size_t i = 0; i < s.size(); ++i) kind_of[s.id[i]] = s.kind[i];
   s.for_each_field([&](std::string_view name, auto& f, unsigned) {
     ++k;
@@ -62,12 +62,12 @@ TEST(CellIndex, SortMovesEveryField) {
     using T = typename std::decay_t<decltype(f)>::value_type;
     for (std::size_t i = 0; i < s.size(); ++i) {
       const std::uint32_t id = s.id[i];
-      if (name == "x" || name == "x_list") {
+      if constexpr (std::is_same_v<T, Kind>) {
+        ASSERT_EQ(f[i], kind_of[id]);
+      } else if (name == "x" || name == "x_list") {
         ASSERT_EQ(f[i], pos[id].first);
       } else if (name == "z" || name == "z_list") {
         ASSERT_EQ(f[i], pos[id].second);
-      } else if (name == "kind") {
-        ASSERT_EQ(f[i], kind_of[id]);
       } else if constexpr (std::is_same_v<T, double>) {
         ASSERT_EQ(f[i], tag(k, id)) << name;
       }
@@ -165,7 +165,7 @@ TEST(CellIndexSink, FluidBeyondTheSinkIsRemovedAndItsVolumeCounted) {
   EXPECT_EQ(r.escaped, -1);
   EXPECT_NEAR(r.sunk_volume, 0.005, 1e-15);
   ASSERT_EQ(s.size(), 2u);
-  for (std::size_t i = 0; i < s.size(); ++i) EXPECT_TRUE(s.kind[i] != 0 || s.x[i] < 0.7);
+  for (std::size_t i = 0; i < s.size(); ++i) EXPECT_TRUE(s.kind[i] != Kind::kFluid || s.x[i] < 0.7);
 }
 
 }  // namespace

@@ -81,13 +81,12 @@ TEST(NeighbourLoop, ListsAreTheCellCandidatesByKindAndIndexInCellOrder) {
   ci.sort(s, wcsph_grid(0.0, 0.0, 0.3, 0.3, kH));
   const CellGrid& g = ci.grid();
   const double cell2 = g.cell * g.cell;
-  constexpr auto kFluid = static_cast<std::uint8_t>(Kind::kFluid);
   std::size_t longest = 0, wall_lists = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     std::vector<std::uint32_t> fluid, walls, cells_fluid, cells_walls;
     ci.for_each_fluid_candidate(i, [&](std::uint32_t j) { fluid.push_back(j); });
     ci.for_each_wall_candidate(i, [&](std::uint32_t j) { walls.push_back(j); });
-    const bool is_fluid = s.kind[i] == kFluid;
+    const bool is_fluid = s.kind[i] == Kind::kFluid;
     const int c = static_cast<int>(ci.cell_of(i)), cx = c % g.nx, cz = c / g.nx;
     for (int jz = std::max(cz - 1, 0); jz <= std::min(cz + 1, g.nz - 1); ++jz) {
       for (int jx = std::max(cx - 1, 0); jx <= std::min(cx + 1, g.nx - 1); ++jx) {
@@ -95,7 +94,7 @@ TEST(NeighbourLoop, ListsAreTheCellCandidatesByKindAndIndexInCellOrder) {
           if (j == i) continue;
           const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j];
           const bool near = dx * dx + dz * dz < cell2;
-          if (s.kind[j] != kFluid) {
+          if (s.kind[j] != Kind::kFluid) {
             if (s.wall_type[j] == 0 || near) cells_walls.push_back(j);
           } else if (near && (j > i || !is_fluid)) {
             cells_fluid.push_back(j);
@@ -137,7 +136,7 @@ TEST(NeighbourLoop, StripsOfOneParityWriteToDisjointParticles) {
   // Who writes to each particle, per parity.
   std::vector<std::vector<int>> writers(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
+    if (s.kind[i] != Kind::kFluid) continue;
     writers[i].push_back(strip_of[i]);
     ci.for_each_fluid_candidate(i, [&](std::uint32_t j) { writers[j].push_back(strip_of[i]); });
   }

@@ -244,7 +244,7 @@ TEST(CaseFile, WavemakerAndGauges) {
   ASSERT_TRUE(sc.piston);
   EXPECT_NEAR(sc.piston->wave.depth, 0.3, 1e-12);
   std::size_t n_paddle = 0;
-  for (std::uint8_t k : sc.particles.kind) n_paddle += k == static_cast<std::uint8_t>(Kind::kPiston);
+  for (Kind k : sc.particles.kind) n_paddle += k == Kind::kPiston;
   EXPECT_EQ(n_paddle, 31u);  // 0.6 m at Δb = 0.02 m
   EXPECT_NE(resolved_toml(c).find("drift_time"), std::string::npos) << "defaults in the resolved case";
 
@@ -270,6 +270,28 @@ TEST(CaseFile, WavemakerAndGauges) {
   expect_refused(error_of(kFlume, {"wavemaker.absorption=maybe"}), "wavemaker.absorption", "must be");
 }
 
+// Pressure probes: a point (x, z) within the walls' box, on a wall too; names default to P1, P2, … and
+// must differ.
+TEST(CaseFile, PressureProbes) {
+  const Case c = parse_case(kFlume, "flume.toml", {"pressure_probe=[{name=\"face\", x=3.0, z=0.1}, {x=1.0, z=0.2}]"});
+  ASSERT_EQ(c.pressure_probes.size(), 2u);
+  EXPECT_EQ(c.pressure_probes[0].name, "face");
+  EXPECT_DOUBLE_EQ(c.pressure_probes[0].x, 3.0);  // on the tank's end wall
+  EXPECT_EQ(c.pressure_probes[1].name, "P2");
+  EXPECT_DOUBLE_EQ(c.pressure_probes[1].z, 0.2);
+  EXPECT_NE(resolved_toml(c).find("P2"), std::string::npos) << "the default name in the resolved case";
+  EXPECT_TRUE(parse_case(kFlume, "flume.toml").pressure_probes.empty());
+  // {--set, key named, reason}
+  const std::array<std::array<const char*, 3>, 5> bad = {{
+      {"pressure_probe=[{x=3.1, z=0.1}]", "pressure_probe[0].x", "outside the walls"},
+      {"pressure_probe=[{x=1.0, z=-0.1}]", "pressure_probe[0].z", "outside the walls"},
+      {"pressure_probe=[{x=1.0}]", "pressure_probe[0].z", "missing"},
+      {"pressure_probe=[{x=1.0, z=0.1, name=\"a\"}, {x=2.0, z=0.1, name=\"a\"}]", "pressure_probe[1].name", "already the name"},
+      {"pressure_probe=[{x=1.0, z=0.1, y=0.0}]", "pressure_probe[0].y", "unknown key"},
+  }};
+  for (const auto& [set, key, reason] : bad) expect_refused(error_of(kFlume, {set}), key, reason);
+}
+
 // The walls' depth factor ε(z) (DESIGN.md §2): 0.02 above the still water, 0.02 + D/d below it, 1 next to
 // the bed; per wall, `depth_factor = "none"` gives it the full repulsion over its whole height and
 // `"pressure"` lets ε follow the fluid's pressure where that is larger (wall_eps_p = 1), `"pressure_only"`
@@ -281,7 +303,7 @@ TEST(CaseFile, WallDepthFactorIsChosenPerWall) {
   auto eps_of = [](const Scene& sc, Kind kind) {
     std::vector<Eps> out;  // the wall particles of `kind`
     for (std::size_t i = 0; i < sc.particles.size(); ++i) {
-      if (sc.particles.kind[i] == static_cast<std::uint8_t>(kind)) {
+      if (sc.particles.kind[i] == kind) {
         out.push_back({sc.particles.z[i], sc.particles.wall_eps_z[i], sc.particles.wall_eps_p[i]});
       }
     }
@@ -381,8 +403,8 @@ TEST(CaseFile, BreakwaterDrawsItsWallsAndTheCaissonFace) {
   std::size_t n_caisson = 0;
   for (std::size_t i = 0; i < sc.particles.size(); ++i) {
     const Particles& s = sc.particles;
-    if (s.kind[i] == static_cast<std::uint8_t>(Kind::kCaisson)) ++n_caisson;
-    if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
+    if (s.kind[i] == Kind::kCaisson) ++n_caisson;
+    if (s.kind[i] != Kind::kFluid) continue;
     EXPECT_LT(s.x[i], 4.34) << "fluid at or behind the face";
     if (s.x[i] > 3.62) {
       EXPECT_GT(s.z[i], std::min(0.181, (s.x[i] - 3.62) / b.cot_slope())) << "fluid in the mound";

@@ -86,7 +86,7 @@ TEST(Checkpoint, StateFieldsAndValuesRoundTripExactly) {
         if (flags & kState) {
           EXPECT_EQ(g, f) << name;
         } else {
-          for (const auto& x : g) EXPECT_EQ(x, 0) << name;
+          for (const auto& x : g) EXPECT_EQ(x, std::decay_t<decltype(x)>{}) << name;
         }
       }
     });

@@ -63,7 +63,7 @@ TEST(Geometry, DummyPaddleRowsCarryTheirOffsetFromTheFace) {
   const Particles& s = sc.particles;
   int rows[3] = {0, 0, 0};
   for (std::size_t i = sc.n_fluid; i < s.size(); ++i) {
-    if (s.kind[i] != static_cast<std::uint8_t>(Kind::kPiston)) {
+    if (s.kind[i] != Kind::kPiston) {
       EXPECT_EQ(s.wall_type[i], 0);  // the flume's own wall stays repulsive
       continue;
     }

@@ -48,7 +48,7 @@ TEST(AnalyzeRunReport, WritesTheReportFiles) {
   EXPECT_NE(md.find("at G1, G2, G3, WALL (the gauges where the depth is d;"), std::string::npos) << md;
   EXPECT_NE(md.find(fmt::format("Height reaching the structure: the incident H_I = {:.4f} m", r.incident->incident)),
             std::string::npos) << md;
-  EXPECT_NE(md.find("Formulas and loading regime\n\nNot available"), std::string::npos);
+  EXPECT_EQ(md.find("Formulas and loading regime"), std::string::npos) << "a flume has no [breakwater] for the formulas";
   const std::string json = slurp(dir + "/report/summary.json");
   EXPECT_NE(json.find(fmt::format("\"count\": {}", r.cv.f1.count)), std::string::npos) << json;
   EXPECT_NE(json.find(fmt::format("\"mean\": {}", r.cv.f1.mean)), std::string::npos);

@@ -22,7 +22,7 @@ std::vector<double> slow_pressures(const Particles& s, const CaissonFace& f, std
     double sum = 0;
     int n = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
-      const bool inside = s.kind[i] == 0 && s.x[i] >= f.x - f.l_int && s.x[i] <= f.x &&
+      const bool inside = s.kind[i] == Kind::kFluid && s.x[i] >= f.x - f.l_int && s.x[i] <= f.x &&
                           s.z[i] >= ze - 0.5 * f.d_int && s.z[i] < ze + 0.5 * f.d_int;
       if (inside) {
         sum += eos.pressure(s.rho[i]);

@@ -75,7 +75,7 @@ TEST(DensityDiffusion, ConservesMassOnARandomSet) {
     const std::vector<double> d = drho_of(s, params(0.1, g, renormalised));
     double sum = 0, scale = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
+      if (s.kind[i] != Kind::kFluid) continue;
       const double vd = s.m[i] / s.rho[i] * d[i];  // V_a D_a
       sum += vd;
       scale += std::abs(vd);
@@ -112,7 +112,7 @@ TEST(DensityDiffusion, VanishesOnTheHydrostaticInitialState) {
   mc.evaluate(b, cb);
   double max_d = 0, max_mc = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
+    if (a.kind[i] != Kind::kFluid) continue;
     max_d = std::max(max_d, std::abs(a.drho[i]));
     max_mc = std::max(max_mc, std::abs(b.drho[i]));
   }
@@ -200,7 +200,7 @@ TEST(DensityDiffusion, OffLeavesContinuityAsItWas) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> v(-1.0, 1.0);
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid)) s.vx[i] = v(rng), s.vz[i] = v(rng);
+    if (s.kind[i] == Kind::kFluid) s.vx[i] = v(rng), s.vz[i] = v(rng);
   }
   const std::vector<double> off = drho_of(s, params(0.0, -9.81));
   const std::vector<double> on = drho_of(s, params(0.1, -9.81));
@@ -208,11 +208,11 @@ TEST(DensityDiffusion, OffLeavesContinuityAsItWas) {
   const QuadraticKernel w(kH);
   double differs = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
+    if (s.kind[i] != Kind::kFluid) continue;
     double d = 0;
     for (std::size_t j = 0; j < s.size(); ++j) {
       const double dx = s.x[i] - s.x[j], dz = s.z[i] - s.z[j], r2 = dx * dx + dz * dz;
-      if (j == i || s.kind[j] != static_cast<std::uint8_t>(Kind::kFluid) || r2 >= 4 * kH * kH) continue;
+      if (j == i || s.kind[j] != Kind::kFluid || r2 >= 4 * kH * kH) continue;
       d += s.m[j] * w.f(std::sqrt(r2)) * ((s.vx[i] - s.vx[j]) * dx + (s.vz[i] - s.vz[j]) * dz);
     }
     EXPECT_NEAR(off[i], d, 1e-9 * (std::abs(d) + 1.0));

@@ -72,7 +72,7 @@ CellGrid grid() { return wcsph_grid(-0.05, -0.05, 0.25, 0.2, params().h); }
 // Whether particle i has a fluid particle within 2h (a dummy wall particle without one keeps P = 0, ṽ = v).
 bool has_fluid_within_2h(const Particles& s, std::size_t i, double h) {
   for (std::size_t j = 0; j < s.size(); ++j) {
-    if (s.kind[j] == 0 && std::hypot(s.x[i] - s.x[j], s.z[i] - s.z[j]) < 2 * h) return true;
+    if (s.kind[j] == Kind::kFluid && std::hypot(s.x[i] - s.x[j], s.z[i] - s.z[j]) < 2 * h) return true;
   }
   return false;
 }
@@ -103,16 +103,16 @@ TEST(DummyWall, PressureOfABalancedLinearFieldIsExtrapolatedExactly) {
     update_pressure(s, eos);
     const double a0 = 1234.5;
     for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s.kind[i] != 0) continue;
+      if (s.kind[i] != Kind::kFluid) continue;
       s.rho[i] = kRho0;
       s.p[i] = a0 + kRho0 * (kG * s.z[i] - a_x * s.x[i]);
     }
     wall.prepare(s, cells, kernel, eos, a_x, type_of<Slip::kFree>());
     int checked = 0;
     for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s.kind[i] == 0) continue;
+      if (s.kind[i] == Kind::kFluid) continue;
       const bool has_fluid = has_fluid_within_2h(s, i, prm.h);
-      const bool moves = s.kind[i] == static_cast<std::uint8_t>(Kind::kPiston);
+      const bool moves = s.kind[i] == Kind::kPiston;
       const double expected = !has_fluid ? 0.0 : a0 + kRho0 * (kG * s.z[i] - (moves ? a_x : 0.0) * s.x[i]);
       if (a_x != 0.0 && !moves) continue;  // the bed does not move: the field balances only the paddle's particles
       EXPECT_NEAR(s.p[i], expected, 1e-9 * kRho0 * 9.81 * kDepth) << "wall particle at " << s.x[i] << ", " << s.z[i];
@@ -132,10 +132,10 @@ TEST(DummyWall, NoSlipVelocityMirrorsTheFluidsAndFreeSlipLeavesItAlone) {
     const std::uint8_t type = no_slip ? type_of<Slip::kNo>() : type_of<Slip::kFree>();
     Particles s = scene(type, 0.2, 3);
     for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s.kind[i] == 0) {
+      if (s.kind[i] == Kind::kFluid) {
         s.vx[i] = 0.4;
         s.vz[i] = -0.1;
-      } else if (s.kind[i] == static_cast<std::uint8_t>(Kind::kPiston)) {
+      } else if (s.kind[i] == Kind::kPiston) {
         s.vx[i] = 0.25;  // the paddle's velocity
       }
     }
@@ -149,7 +149,7 @@ TEST(DummyWall, NoSlipVelocityMirrorsTheFluidsAndFreeSlipLeavesItAlone) {
       DummyFreeSlipWall::from(prm).prepare(s, cells, kernel, eos, 0.0, type);
     }
     for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s.kind[i] == 0) continue;
+      if (s.kind[i] == Kind::kFluid) continue;
       if (!no_slip) {
         EXPECT_EQ(s.ux[i], -7.0);
         continue;
@@ -176,7 +176,7 @@ void expect_forces_match_brute_force() {
   constexpr std::uint8_t type = type_of<kSlip>();
   Particles s = scene(type, 0.3, 11);
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] == static_cast<std::uint8_t>(Kind::kPiston)) s.vx[i] = 0.2;
+    if (s.kind[i] == Kind::kPiston) s.vx[i] = 0.2;
   }
   const double a_x = 1.5;
   CellIndex cells;
@@ -190,14 +190,14 @@ void expect_forces_match_brute_force() {
   std::vector<double> p(n), rho(n), ux(n), uz(n);
   for (std::size_t i = 0; i < n; ++i) {
     rho[i] = s.rho[i];
-    p[i] = s.kind[i] == 0 ? eos.pressure(rho[i]) : 0.0;
+    p[i] = s.kind[i] == Kind::kFluid ? eos.pressure(rho[i]) : 0.0;
   }
   for (std::size_t w = 0; w < n; ++w) {  // eq. 27 and eq. 23
-    if (s.kind[w] == 0) continue;
+    if (s.kind[w] == Kind::kFluid) continue;
     double sw = 0, sp = 0, sx = 0, sz = 0, svx = 0, svz = 0;
     for (std::size_t f = 0; f < n; ++f) {
       const double dx = s.x[w] - s.x[f], dz = s.z[w] - s.z[f];
-      if (s.kind[f] != 0 || dx * dx + dz * dz >= four_h2) continue;
+      if (s.kind[f] != Kind::kFluid || dx * dx + dz * dz >= four_h2) continue;
       const double wk = kernel.w(std::hypot(dx, dz));
       sw += wk;
       sp += p[f] * wk;
@@ -206,7 +206,7 @@ void expect_forces_match_brute_force() {
       svx += s.vx[f] * wk;
       svz += s.vz[f] * wk;
     }
-    const double acc = s.kind[w] == static_cast<std::uint8_t>(Kind::kPiston) ? a_x : 0.0;
+    const double acc = s.kind[w] == Kind::kPiston ? a_x : 0.0;
     p[w] = sw > 0 ? std::max(0.0, (sp + (0.0 - acc) * sx + kG * sz) / sw) : 0.0;  // no tension at the wall
     rho[w] = eos.density(p[w]);
     ux[w] = sw > 0 ? 2 * s.vx[w] - svx / sw : s.vx[w];
@@ -214,7 +214,7 @@ void expect_forces_match_brute_force() {
   }
   int walls_seen = 0;
   for (std::size_t a = 0; a < n; ++a) {
-    if (s.kind[a] != 0) continue;
+    if (s.kind[a] != Kind::kFluid) continue;
     double ax = 0, az = kG, drho = 0, scale = 9.81, dscale = 0;
     bool near_wall = false;
     for (std::size_t b = 0; b < n; ++b) {
@@ -222,7 +222,7 @@ void expect_forces_match_brute_force() {
       const double dx = s.x[a] - s.x[b], dz = s.z[a] - s.z[b], r2 = dx * dx + dz * dz;
       if (r2 >= four_h2) continue;
       const double f = kernel.f(std::sqrt(r2));
-      const bool wall = s.kind[b] != 0;
+      const bool wall = s.kind[b] != Kind::kFluid;
       near_wall |= wall;
       const double m = s.m[b];
       const double dvx = s.vx[a] - s.vx[b], dvz = s.vz[a] - s.vz[b];

@@ -63,7 +63,7 @@ TEST(KernelCorrection, MatchesBruteForce) {
   kc.compute(s, ci, w);
   int corrected = 0, plain = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) {
+    if (s.kind[i] != Kind::kFluid) {
       ASSERT_EQ(kc.c(i), 1.0);
       continue;
     }
@@ -89,7 +89,7 @@ TEST(KernelCorrection, RegionLeavesThePlainGradientBeforeXMin) {
   region.compute(s, ci, w, kXMin);
   int before = 0, after_corrected = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid) && s.x[i] < kXMin) {
+    if (s.kind[i] == Kind::kFluid && s.x[i] < kXMin) {
       ASSERT_EQ(region.c(i), 1.0) << i;
       before += everywhere.c(i) != 1.0;
     } else {

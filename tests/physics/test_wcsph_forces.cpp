@@ -164,7 +164,7 @@ TwinRates twin(const Scene& sc, const SphParams& p) {
   const TwinKernel k{p.kernel, p.h};
   const double h = p.h, eta2 = 0.01 * h * h, four_h2 = 4.0 * h * h;
   const bool artificial = p.viscosity == "artificial", sps = p.viscosity == "laminar_sps";
-  auto fluid = [&](std::size_t i) { return s.kind[i] == static_cast<std::uint8_t>(Kind::kFluid); };
+  auto fluid = [&](std::size_t i) { return s.kind[i] == Kind::kFluid; };
   std::vector<double> pr(n, 0.0), c(n, p.c0), corr(n, 1.0), rho_dyn(n, 0.0), gx(n, 0.0), gz(n, 0.0);
   for (std::size_t a = 0; a < n; ++a) {
     if (!fluid(a)) continue;
@@ -248,7 +248,7 @@ TwinRates twin(const Scene& sc, const SphParams& p) {
           ax += f * nx;
           az += f * nz;
           sa += std::abs(f);
-          if (s.kind[b] == static_cast<std::uint8_t>(Kind::kCaisson)) t.ax_caisson[a] += f * nx;
+          if (s.kind[b] == Kind::kCaisson) t.ax_caisson[a] += f * nx;
         }
         if (r2 < four_h2) {  // the wall viscosity, laminar in form, on the fluid side of the wall
           const double fw = k.f(std::sqrt(r2));
@@ -354,7 +354,7 @@ void expect_rates_match_twin(std::string_view kernel, std::string_view viscosity
   constexpr double kRel = 1e-9;
   std::size_t n_fluid = 0, n_caisson = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s.kind[i] != static_cast<std::uint8_t>(Kind::kFluid)) continue;
+    if (s.kind[i] != Kind::kFluid) continue;
     ++n_fluid;
     const std::string at = fmt::format("particle {} at ({:.4f}, {:.4f})", s.id[i], s.x[i], s.z[i]);
     ASSERT_NEAR(s.ax[i], want.ax[i], kRel * want.scale_a[i]) << at;

@@ -6,7 +6,7 @@
 
 #include "io/case_file.hpp"
 #include "io/csv_table.hpp"
-#include "io/run.hpp"
+#include "run/run.hpp"
 
 namespace wavesph::testing {
 

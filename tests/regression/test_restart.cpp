@@ -22,14 +22,22 @@ namespace {
 using namespace wavesph::testing;
 
 constexpr std::uint64_t kHalf = 150;  // N [steps]
-constexpr std::size_t kSeries = 6;    // diagnostics, events, gauges, paddle, caisson force and pressure
+constexpr std::size_t kSeries = 7;    // diagnostics, events, gauges, pressure probes, paddle, caisson force and pressure
 
-Case coarse_breakwater() {
-  // dx = 0.03 m: 848 particles, a few hundred steps in a second on one thread. Checkpoints every 0.02 s
-  // (about 75 steps), kept 3; a snapshot every 0.01 s.
-  return load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml",
-                   {"resolution.dx=0.03", "checkpoint.interval=0.02", "checkpoint.keep=3",
-                    "output.snapshot_interval=0.01"});
+// The breakwater demo at dx = 0.03 m: 848 particles, a few hundred steps in a second on one thread; a
+// snapshot every 0.01 s, a pressure probe on the caisson's face; and `more`.
+Case coarse_demo(const std::vector<std::string>& more) {
+  std::vector<std::string> sets{"resolution.dx=0.03", "output.snapshot_interval=0.01",
+                                "pressure_probe=[{name=\"face\", x=4.34, z=0.25}]"};
+  sets.insert(sets.end(), more.begin(), more.end());
+  return load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml", sets);
+}
+
+// Checkpoints every 0.02 s (about 75 steps), kept 3.
+Case coarse_breakwater(const std::vector<std::string>& more = {}) {
+  std::vector<std::string> sets{"checkpoint.interval=0.02", "checkpoint.keep=3"};
+  sets.insert(sets.end(), more.begin(), more.end());
+  return coarse_demo(sets);
 }
 
 std::string out(const std::string& name) { return std::string(WAVESPH_TEST_OUTPUT) + "/" + name; }
@@ -74,10 +82,7 @@ TEST_F(Restart, ResumedTwiceFromTheMiddleOfAnInterval) {
 // of 2N steps straight on one (the restart and the thread-count identity at once). Runs NAME_straight and
 // NAME_halves.
 void expect_halves_on_two_threads_match_one_run(const std::string& name, const std::vector<std::string>& sets) {
-  std::vector<std::string> all{"resolution.dx=0.03", "checkpoint.interval=0.02", "checkpoint.keep=3",
-                               "output.snapshot_interval=0.01"};
-  all.insert(all.end(), sets.begin(), sets.end());
-  const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml", all);
+  const Case c = coarse_breakwater(sets);
   run_quiet(c, name + "_straight", 1, 2 * kHalf);
   run_quiet(c, name + "_halves", 1, kHalf);
   const RunSummary second = resume_quiet(out(name + "_halves"), 2, kHalf);
@@ -102,10 +107,8 @@ TEST(RestartWavesPreset, HalfAndResumeOnTwoThreadsGiveTheSameBitsAsOneRunOnOne) 
 }
 
 TEST(RestartVerlet, HalfAndResumeGiveTheSameBitsAsOneRun) {
-  // The Verlet integrator: its history (vx0, vz0, rho0) and its forward step every 50 steps.
-  std::vector<std::string> sets{"resolution.dx=0.03", "checkpoint.interval=0", "output.snapshot_interval=0.01",
-                                "numerics.integrator=\"verlet\""};
-  const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml", sets);
+  // The Verlet integrator: its history (vx_n, vz_n, rho_n) and its forward step every 50 steps.
+  const Case c = coarse_demo({"checkpoint.interval=0", "numerics.integrator=\"verlet\""});
   run_quiet(c, "restart_verlet_straight", 1, 2 * kHalf);
   run_quiet(c, "restart_verlet_halves", 1, kHalf - 7);  // off the reset period and the Shepard period
   resume_quiet(out("restart_verlet_halves"), 1, kHalf + 7);

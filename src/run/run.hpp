@@ -2,6 +2,7 @@
 //   DIR/case.toml               the fully resolved case
 //   DIR/log.txt                 what was run, with which build, threads and policies; progress; errors
 //   DIR/series/diagnostics.csv  t, step, dt, n_fluid, n_wall, mass, e_kin, e_pot, rho_min, rho_max, n_lost, …
+//   DIR/series/…                the probes' series (run/probes.hpp) and events.csv
 //   DIR/snapshots/              snapshot_NNNNNN.h5 + particles.xdmf
 //   DIR/checkpoints/            checkpoint_<step>.h5, the newest checkpoint.keep (io/checkpoint.hpp)
 #pragma once
@@ -14,6 +15,7 @@
 #include "core/clock.hpp"
 #include "core/phase_times.hpp"
 #include "io/case_file.hpp"
+#include "run/stop_signal.hpp"
 
 namespace wavesph {
 
@@ -49,17 +51,10 @@ RunSummary run_case(const Case& c, const RunOptions& opt);
 // the checkpoint's case), and what run_case throws.
 RunSummary resume_run(const RunOptions& opt);
 
-// A run also stops early, as for a signal, when a file DIR/stop appears (looked for every 100 steps;
-// the run removes it): for batch systems that give no signal.
-//
-// SIGINT and SIGTERM from now on ask a running loop to finish its step, checkpoint and return (with
-// RunSummary::stop_signal set) instead of killing the process.
-void install_stop_handlers();
+// A run also stops early, as for a signal (run/stop_signal.hpp), when a file DIR/stop appears (looked
+// for every 100 steps; the run removes it): for batch systems that give no signal.
 
 // The thread count a run with `requested` threads uses (0 = default).
 int resolve_threads(int requested);
-
-// The build id (git revision and build type) stored in logs.
-std::string build_id();
 
 }  // namespace wavesph
