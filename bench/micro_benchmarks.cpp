@@ -24,7 +24,8 @@ Particles fluid_block(int n) {
   Particles s;
   for (int a = 0; a < n; ++a) {
     for (int b = 0; b < n; ++b) {
-      const std::size_t i = s.push(Kind::kFluid, (a + 1) * kDx + j(rng), (b + 1) * kDx + j(rng), 1000 * kDx * kDx, 1000.5);
+      const std::size_t i =
+          s.push(Kind::kFluid, (a + 1) * kDx + j(rng), (b + 1) * kDx + j(rng), 1000 * kDx * kDx, 1000.5);
       s.vx[i] = v(rng);
       s.vz[i] = v(rng);
     }

@@ -98,8 +98,8 @@ int main(int argc, char** argv) {
       // A case shorter than the warm-up (the dam break ends at 0.2 s) warms up for half its time.end.
       w.end_time = std::min(warmup, 0.5 * c.t_end);
       if (*w.end_time < warmup) {
-        std::fprintf(stderr, "wavesph_throughput: %s ends at %g s: warmed up to %g s, not %g s\n", name.c_str(), c.t_end,
-                     *w.end_time, warmup);
+        std::fprintf(stderr, "wavesph_throughput: %s ends at %g s: warmed up to %g s, not %g s\n", name.c_str(),
+                     c.t_end, *w.end_time, warmup);
       }
       w.overwrite = true;
       w.console = nullptr;
@@ -132,11 +132,11 @@ int main(int argc, char** argv) {
       const double eff = s.particle_steps_per_second / first_rate * first_threads / s.threads;
       const double simulated = s.clock.t - warm_clock.t;
       const double projected = simulated > 0 ? s.wall_seconds * c.t_end / simulated : 0;
-      std::printf("%-18s %9zu %3d %6.0f %8.2f %11.3e | %17.2f %5.2f %4.2f %4.2f %5.2f %4.2f %4.2f | %5.2f %10.1f %14s\n",
-                  name.c_str(), s.n_fluid + s.n_wall, s.threads, n_steps, s.wall_seconds, s.particle_steps_per_second,
-                  p.sort * ms, p.lists * ms, p.filter * ms, p.pre_passes * ms, p.pairs * ms, p.integration * ms,
-                  p.output * ms, eff, p.sorts > 0 ? n_steps / static_cast<double>(p.sorts) : 0.0,
-                  duration(projected).c_str());
+      std::printf(
+          "%-18s %9zu %3d %6.0f %8.2f %11.3e | %17.2f %5.2f %4.2f %4.2f %5.2f %4.2f %4.2f | %5.2f %10.1f %14s\n",
+          name.c_str(), s.n_fluid + s.n_wall, s.threads, n_steps, s.wall_seconds, s.particle_steps_per_second,
+          p.sort * ms, p.lists * ms, p.filter * ms, p.pre_passes * ms, p.pairs * ms, p.integration * ms, p.output * ms,
+          eff, p.sorts > 0 ? n_steps / static_cast<double>(p.sorts) : 0.0, duration(projected).c_str());
       std::fflush(stdout);
     }
   }

@@ -62,8 +62,8 @@ void read_events(const fs::path& path, std::vector<std::string>& warnings) {
         message.erase(q, 1);
       }
     }
-    warnings.push_back(fmt::format("{}:{}: the invariant monitor ({} {}): {}", path.string(), n, cells[3], cells[2],
-                                   message));
+    warnings.push_back(
+        fmt::format("{}:{}: the invariant monitor ({} {}): {}", path.string(), n, cells[3], cells[2], message));
   }
 }
 
@@ -83,8 +83,8 @@ CsvTable read_series(const fs::path& path, std::vector<std::string>& warnings) {
       throw InputError(fmt::format("{}:{}: t is not a number ({})", path.string(), csv.lines[i], t[i]));
     }
     if (!keep.empty() && !(t[i] > t[keep.back()])) {
-      const auto again = std::lower_bound(keep.begin(), keep.end(), t[i],
-                                          [&](std::size_t k, double tq) { return t[k] < tq; });
+      const auto again =
+          std::lower_bound(keep.begin(), keep.end(), t[i], [&](std::size_t k, double tq) { return t[k] < tq; });
       if (again == keep.end() || t[*again] != t[i]) {
         throw InputError(fmt::format(
             "{}:{}: t = {:.17g} s is not after the row before (t = {:.17g} s) and repeats the time of no earlier "
@@ -110,10 +110,11 @@ CsvTable read_series(const fs::path& path, std::vector<std::string>& warnings) {
   const double interval = median_interval(kept);
   for (std::size_t i = 1; i < kept.size(); ++i) {
     if (kept[i] - kept[i - 1] > kGapIntervals * interval) {
-      warnings.push_back(fmt::format("{}:{}: no rows from t = {:.6g} s to t = {:.6g} s, a gap of {:.3g} s ({:.3g} "
-                                     "times the series' interval of {:.3g} s)",
-                                     path.string(), csv.lines[i], kept[i - 1], kept[i], kept[i] - kept[i - 1],
-                                     (kept[i] - kept[i - 1]) / interval, interval));
+      warnings.push_back(
+          fmt::format("{}:{}: no rows from t = {:.6g} s to t = {:.6g} s, a gap of {:.3g} s ({:.3g} "
+                      "times the series' interval of {:.3g} s)",
+                      path.string(), csv.lines[i], kept[i - 1], kept[i], kept[i] - kept[i - 1],
+                      (kept[i] - kept[i - 1]) / interval, interval));
     }
   }
   return csv;
@@ -192,9 +193,11 @@ void analyze_force(RunAnalysis& r, const CsvTable& f) {
     r.waves.push_back(row);
   }
   if (f1.empty()) {
-    throw InputError(fmt::format("{}: no waves found from t = {:g} s (the series covers t = {:g} to {:g} s, "
-                                 "T = {:g} s){}", f.path, r.options.t_from, r.t_first, r.t_last, r.period,
-                                 r.t_last > r.t_first + 3 * r.period ? "; an earlier --from may find some" : ""));
+    throw InputError(
+        fmt::format("{}: no waves found from t = {:g} s (the series covers t = {:g} to {:g} s, "
+                    "T = {:g} s){}",
+                    f.path, r.options.t_from, r.t_first, r.t_last, r.period,
+                    r.t_last > r.t_first + 3 * r.period ? "; an earlier --from may find some" : ""));
   }
   r.cv = {peak_stats(f1), peak_stats(f2), peak_stats(raw)};
   r.wall = {peak_stats(f1w), peak_stats(f2w), peak_stats({})};
@@ -274,17 +277,20 @@ void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
   }
   const double first = half(t0, mid), second = half(mid, t1);
   if (!(whole->incident > 0) || !(harmonic_var >= RunAnalysis::kMinHarmonicShare * total_var)) {
-    r.separation_note = fmt::format("the first harmonic carries only {:.0f} % of the variance of η at {}, not a "
-                                    "regular wave but a transient or noise",
-                                    total_var > 0 ? 100 * harmonic_var / total_var : 0.0, where);
+    r.separation_note = fmt::format(
+        "the first harmonic carries only {:.0f} % of the variance of η at {}, not a "
+        "regular wave but a transient or noise",
+        total_var > 0 ? 100 * harmonic_var / total_var : 0.0, where);
   } else if (!(whole->coefficient <= RunAnalysis::kMaxReflection)) {
-    r.separation_note = fmt::format("K_r = {:.2f} > {}, more reflected than incident, not a steady train of "
-                                    "incident and reflected waves",
-                                    whole->coefficient, RunAnalysis::kMaxReflection);
+    r.separation_note = fmt::format(
+        "K_r = {:.2f} > {}, more reflected than incident, not a steady train of "
+        "incident and reflected waves",
+        whole->coefficient, RunAnalysis::kMaxReflection);
   } else if (!(std::abs(first - second) <= RunAnalysis::kSteadyIncident * 0.5 * (first + second))) {
-    r.separation_note = fmt::format("the incident height is not steady: H_I = {:.4f} m over {:g}–{:g} s, {:.4f} m "
-                                    "over {:g}–{:g} s",
-                                    first, t0, mid, second, mid, t1);
+    r.separation_note = fmt::format(
+        "the incident height is not steady: H_I = {:.4f} m over {:g}–{:g} s, {:.4f} m "
+        "over {:g}–{:g} s",
+        first, t0, mid, second, mid, t1);
   } else {
     r.incident = whole;
     r.incident_halves = {first, second};
@@ -443,12 +449,14 @@ RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
   const auto has = [&](const char* name) { return fs::is_regular_file(series / name); };
   const bool has_force = has("caisson_force.csv") || c.breakwater.has_value();  // a breakwater's run must have it
   if (has_force && !c.wavemaker) {
-    throw InputError(fmt::format("{}: the case has no [wavemaker]: analyze needs the wave period to cut the "
-                                 "caisson force into waves", case_path.string()));
+    throw InputError(
+        fmt::format("{}: the case has no [wavemaker]: analyze needs the wave period to cut the "
+                    "caisson force into waves",
+                    case_path.string()));
   }
   if (!has_force && !has("gauges.csv") && !has("pressure_probes.csv")) {
-    throw InputError(fmt::format("{}: nothing to analyse: no caisson force, gauge or pressure probe series",
-                                 series.string()));
+    throw InputError(
+        fmt::format("{}: nothing to analyse: no caisson force, gauge or pressure probe series", series.string()));
   }
   const Scene scene = build_scene(c);  // the depth, and the wave at that depth
   RunAnalysis r;
@@ -479,10 +487,13 @@ RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
   r.separation_note = "no gauge series (series/gauges.csv)";  // until analyze_gauges finds one
   if (has("gauges.csv")) {
     const CsvTable g = read_series(series / "gauges.csv", r.warnings);
-    if (r.has_wave) analyze_gauges(r, g, c);
-    else analyze_levels(r, g, c);
+    if (r.has_wave)
+      analyze_gauges(r, g, c);
+    else
+      analyze_levels(r, g, c);
   }
-  if (has("pressure_probes.csv")) analyze_pressure_probes(r, read_series(series / "pressure_probes.csv", r.warnings), c);
+  if (has("pressure_probes.csv"))
+    analyze_pressure_probes(r, read_series(series / "pressure_probes.csv", r.warnings), c);
   if (has("diagnostics.csv")) {
     const CsvTable diag = read_series(series / "diagnostics.csv", r.warnings);
     if (diag.has("overtopping") && r.has_force) analyze_overtopping(r, diag);

@@ -40,7 +40,6 @@ struct AnalyzeOptions {
   PeakRule rule;
 };
 
-
 struct WaveRow {
   std::size_t index = 0;
   double t_start = 0, t_end = 0;  // [s]
@@ -57,30 +56,30 @@ struct ForceStats {
 
 struct GaugeHeights {
   std::string name;
-  double x = 0;            // [m] (NaN if the case no longer names the gauge)
-  std::size_t count = 0;   // zero-up-crossing waves after t_from
+  double x = 0;                       // [m] (NaN if the case no longer names the gauge)
+  std::size_t count = 0;              // zero-up-crossing waves after t_from
   double mean = 0, std = 0, max = 0;  // wave height [m]
-  double period = 0;       // mean zero-up-crossing period [s]
+  double period = 0;                  // mean zero-up-crossing period [s]
 };
 
 // A gauge of a run without a wavemaker (a dam break): the range of its level.
 struct GaugeLevels {
   std::string name;
-  double x = 0;                      // [m] (NaN if the case no longer names the gauge)
+  double x = 0;                       // [m] (NaN if the case no longer names the gauge)
   double min = 0, max = 0, last = 0;  // η = z_s − d [m]: lowest, highest, at the end of the series
 };
 
 // A pressure probe's largest pressure (series/pressure_probes.csv).
 struct ProbePeak {
   std::string name;
-  double x = 0, z = 0;      // [m] (NaN if the case no longer names the probe)
+  double x = 0, z = 0;        // [m] (NaN if the case no longer names the probe)
   double max = 0, t_max = 0;  // the largest pressure [Pa] and its time [s]
-  double last = 0;          // at the end of the series [Pa]
+  double last = 0;            // at the end of the series [Pa]
 };
 
 struct PressureProfile {
-  std::size_t wave = 0;           // WaveRow::index
-  double t = 0;                   // the pressure sample nearest t_F1 [s]
+  std::size_t wave = 0;                   // WaveRow::index
+  double t = 0;                           // the pressure sample nearest t_F1 [s]
   std::vector<double> p_filtered, p_raw;  // [Pa], one per element
 };
 
@@ -89,11 +88,11 @@ struct PressureProfile {
 // height H_D = H of regular waves (the target) and H_D = the measured height reaching the structure; none
 // without a [breakwater].
 struct FormulaComparison {
-  std::string regime_target, regime_measured;  // PROVERBS map with the target and with the measured height
+  std::string regime_target, regime_measured;     // PROVERBS map with the target and with the measured height
   double h_b_star = 0, H_s_star = 0, B_star = 0;  // the map's inputs (with the target height) [-]
-  double design_height = 0;    // H_D used by the formulas [m]
-  double goda_F = 0;           // Goda (1974/2000) horizontal force per metre [N/m]
-  double takahashi_F = 0;      // Goda–Takahashi (1994) [N/m]
+  double design_height = 0;                       // H_D used by the formulas [m]
+  double goda_F = 0;                              // Goda (1974/2000) horizontal force per metre [N/m]
+  double takahashi_F = 0;                         // Goda–Takahashi (1994) [N/m]
   double takahashi_alpha_I = 0;
   // The same with the measured height reaching the structure as H_D (NaN without one).
   double measured_height = std::numeric_limits<double>::quiet_NaN();  // [m]
@@ -121,15 +120,15 @@ struct RunAnalysis {
   bool has_force = false;  // the run has series/caisson_force.csv: the force's fields (dt … variants) are set
   double height = 0, period = 0, depth = 0, length = 0;  // the target wave: H, T, d, L (linear theory); d
                                                          // the still-water depth in every case
-  double z_swl = 0;                // still-water level [m]
-  double rho0 = 1000, gravity = 9.81;  // [kg/m³], [m/s²]
+  double z_swl = 0;                                      // still-water level [m]
+  double rho0 = 1000, gravity = 9.81;                    // [kg/m³], [m/s²]
   std::optional<BreakwaterSpec> breakwater;
   std::optional<BreakwaterSection> section;  // as the formulas see it (io/geometry.hpp)
   BermWidth berm_width = BermWidth::kEquivalent;
-  double dt = 0;                  // median interval of the force series [s]
+  double dt = 0;  // median interval of the force series [s]
   std::size_t samples = 0;
-  double t_first = 0, t_last = 0;  // [s]
-  bool has_wall = false;           // force_wall present
+  double t_first = 0, t_last = 0;                                       // [s]
+  bool has_wall = false;                                                // force_wall present
   std::vector<double> t, cv_raw, cv_filtered, wall_raw, wall_filtered;  // the force series, in time order
   std::vector<WaveRow> waves;
   std::vector<WaveWindow> windows;  // the waves' sample ranges in the force series (one per WaveRow)
@@ -156,18 +155,18 @@ struct RunAnalysis {
   //   kSteadyIncident of their mean (0.3–7 % in the CI-sized demo over 2–6.8 s, 7 % in the 40 s case-8
   //   run over 10–23.6 s; a train still ramping up differs by far more). The reflected wave may still be
   //   building up over a short window: K_r is then its mean over the window.
-  static constexpr double kLevelBed = 0.05;          // [-] of d
-  static constexpr double kMinHarmonicShare = 0.5;   // [-]
-  static constexpr double kMaxReflection = 1.2;      // [-]
-  static constexpr double kSteadyIncident = 0.15;    // [-]
+  static constexpr double kLevelBed = 0.05;         // [-] of d
+  static constexpr double kMinHarmonicShare = 0.5;  // [-]
+  static constexpr double kMaxReflection = 1.2;     // [-]
+  static constexpr double kSteadyIncident = 0.15;   // [-]
   std::vector<std::string> separation_gauges;
   std::optional<IncidentReflected> incident;
   std::array<double, 2> incident_halves{};  // H_I over the window's first and second half [m]
   std::string separation_note;
   bool has_overtopping = false;
-  double overtopping_total = 0;    // at the end of the series [m²/m]
-  double overtopping_counted = 0;  // over the counted waves [m²/m]
-  std::vector<double> element_z;   // element midpoints [m] (caisson_pressure.csv)
+  double overtopping_total = 0;              // at the end of the series [m²/m]
+  double overtopping_counted = 0;            // over the counted waves [m²/m]
+  std::vector<double> element_z;             // element midpoints [m] (caisson_pressure.csv)
   std::vector<PressureProfile> f1_profiles;  // at t_F1 of each counted wave with an F1, in wave order
   std::optional<std::size_t> largest_f1;     // index into f1_profiles
   std::optional<FormulaComparison> formulas;

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <CLI/CLI.hpp>
 
 #include "analysis/run_analysis.hpp"
 #include "app/demo_case.hpp"
@@ -40,8 +40,10 @@ Case read_case_arg(const std::string& path, const std::vector<std::string>& sets
 int finished(const RunSummary& sum, const std::string& dir) {
   if (sum.stop_signal || sum.stop_file) {
     const std::string by = sum.stop_signal ? fmt::format("signal {}", sum.stop_signal) : dir + "/stop";
-    std::fprintf(stderr, "wavesph: stopped by %s at t = %.6g s after a checkpoint; `wavesph resume %s` "
-                 "continues\n", by.c_str(), sum.clock.t, dir.c_str());
+    std::fprintf(stderr,
+                 "wavesph: stopped by %s at t = %.6g s after a checkpoint; `wavesph resume %s` "
+                 "continues\n",
+                 by.c_str(), sum.clock.t, dir.c_str());
     return kExitInterrupted;
   }
   fmt::print("results in {}/ (series/diagnostics.csv, snapshots/particles.xdmf, checkpoints/)\n", dir);
@@ -100,8 +102,8 @@ int cmd_formulas(const std::string& path, const std::vector<std::string>& sets, 
   const Case c = read_case_arg(path, sets);
   if (!c.wavemaker) throw InputError(fmt::format("{}: the case has no [wavemaker]: no wave to compute", c.file));
   const Scene sc = build_scene(c);
-  const FormulasOptions opt{.design_height_factor = design_height_factor, .berm_width = sc.berm_width,
-                            .rho = sc.sph.rho0};
+  const FormulasOptions opt{
+      .design_height_factor = design_height_factor, .berm_width = sc.berm_width, .rho = sc.sph.rho0};
   fmt::print("{}", json ? formulas_json(*sc.piston, sc.section, opt) : formulas_text(*sc.piston, sc.section, opt));
   return kExitOk;
 }
@@ -115,7 +117,8 @@ std::string run_line(const RunAnalysis& r, double t_from) {
                        r.cv.f1.mean, r.cv.f1.max, f2);
   }
   std::vector<std::string> parts;
-  for (const ProbePeak& p : r.pressure_probes) parts.push_back(fmt::format("{} max {:.0f} Pa at t = {:.4g} s", p.name, p.max, p.t_max));
+  for (const ProbePeak& p : r.pressure_probes)
+    parts.push_back(fmt::format("{} max {:.0f} Pa at t = {:.4g} s", p.name, p.max, p.t_max));
   if (r.has_wave) {
     for (const GaugeHeights& g : r.gauges) {
       parts.push_back(g.count ? fmt::format("{} H mean {:.4f} m ({} waves)", g.name, g.mean, g.count)
@@ -145,8 +148,10 @@ int cmd_analyze(const std::vector<std::string>& dirs, const std::string& out, do
   if (runs.size() > 1) {
     for (const RunAnalysis& r : runs) {
       if (!r.has_force) {
-        throw InputError(fmt::format("{}: no caisson force series: a sweep of several runs compares their force "
-                                     "maxima (analyze it alone)", r.dir));
+        throw InputError(
+            fmt::format("{}: no caisson force series: a sweep of several runs compares their force "
+                        "maxima (analyze it alone)",
+                        r.dir));
       }
     }
   }
@@ -188,7 +193,8 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Run a case (without CASE: the built-in dam-break demonstration)");
   run->add_option("CASE", case_path, "Case file (TOML)")->check(CLI::ExistingFile);
   run->add_option("-o,--output", out_dir, "Run directory (default: runs/<case name>)");
-  run->add_option("--threads", threads, "OpenMP threads, at most 4 × the processors (default: OMP_NUM_THREADS or the cores available)");
+  run->add_option("--threads", threads,
+                  "OpenMP threads, at most 4 × the processors (default: OMP_NUM_THREADS or the cores available)");
   run->add_option("--end-time", end_time, "Run to this simulated time [s] instead of time.end");
   run->add_option("--max-steps", max_steps, "Stop after this many steps");
   run->add_option("--set", sets, "Override a case key: section.key=value (repeatable)")->take_all();
@@ -199,9 +205,10 @@ int main(int argc, char** argv) {
   check->add_option("--set", sets, "Override a case key: section.key=value (repeatable)")->take_all();
 
   bool json = false;
-  CLI::App* formulas = app.add_subcommand(
-      "formulas", "Linear wave theory, the piston stroke and (with a [breakwater]) the PROVERBS regime and the "
-                  "Goda / Goda–Takahashi forces, without running it");
+  CLI::App* formulas =
+      app.add_subcommand("formulas",
+                         "Linear wave theory, the piston stroke and (with a [breakwater]) the PROVERBS regime and the "
+                         "Goda / Goda–Takahashi forces, without running it");
   formulas->add_option("CASE", case_path, "Case file (TOML) with a [wavemaker]")->required()->check(CLI::ExistingFile);
   formulas->add_option("--set", sets, "Override a case key: section.key=value (repeatable)")->take_all();
   formulas->add_flag("--json", json, "Print one JSON object (keys L, k, kd, celerity, group_velocity, stroke, …)");
@@ -214,15 +221,17 @@ int main(int argc, char** argv) {
   CLI::App* resume = app.add_subcommand("resume", "Continue a run from the newest valid checkpoint in DIR/checkpoints");
   resume->add_option("DIR", resume_dir, "Run directory (of `wavesph run`)")->required()->check(CLI::ExistingDirectory);
   resume->add_option("--end-time", end_time, "Run to this simulated time [s] instead of time.end");
-  resume->add_option("--threads", threads, "OpenMP threads, at most 4 × the processors (any count: the result is the same bits)");
+  resume->add_option("--threads", threads,
+                     "OpenMP threads, at most 4 × the processors (any count: the result is the same bits)");
   resume->add_option("--max-steps", max_steps, "Stop after this many more steps");
 
   std::vector<std::string> run_dirs;
   double t_from = 10.0;
   bool no_plots = false;
   CLI::App* analyze = app.add_subcommand(
-      "analyze", "Per-wave force maxima F1/F2, wave heights, overtopping and pressure-probe peaks of runs into "
-                 "DIR/report (a run without a caisson: its gauges and probes); several DIRs also give the sweep report");
+      "analyze",
+      "Per-wave force maxima F1/F2, wave heights, overtopping and pressure-probe peaks of runs into "
+      "DIR/report (a run without a caisson: its gauges and probes); several DIRs also give the sweep report");
   analyze->add_option("DIR", run_dirs, "Run directories (of `wavesph run`)")->required();
   analyze->add_option("-o,--output", out_dir, "Sweep report directory (default: sweep_report/ beside the first DIR)");
   analyze->add_option("--from", t_from, "Statistics over the waves starting at t ≥ this time [s]")

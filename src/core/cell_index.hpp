@@ -23,22 +23,22 @@ namespace wavesph {
 // particles at or beyond `x_sink` have left it over a structure into its lee (overtopping: removed and
 // counted, DESIGN.md §4); particles beyond any other side have escaped.
 struct CellGrid {
-  double x_lo = 0, z_lo = 0;  // lower-left corner [m]
-  double x_hi = 0, z_hi = 0;  // upper-right corner [m]
+  double x_lo = 0, z_lo = 0;                                // lower-left corner [m]
+  double x_hi = 0, z_hi = 0;                                // upper-right corner [m]
   double x_sink = std::numeric_limits<double>::infinity();  // [m]
-  double cell = 0;            // cell side [m]
-  int nx = 0, nz = 0;         // number of cells
+  double cell = 0;                                          // cell side [m]
+  int nx = 0, nz = 0;                                       // number of cells
 
   static CellGrid covering(double x_lo, double z_lo, double x_hi, double z_hi, double cell);
   int num_cells() const { return nx * nz; }
 };
 
 struct SortResult {
-  std::size_t n_lost = 0;           // particles removed because they left through the top of the box
-  std::size_t n_sunk = 0;           // fluid particles removed because they reached x_sink
-  double sunk_volume = 0;           // their volume Σ m/ρ [m² per metre of width]
-  std::int64_t escaped = -1;        // index (after the sort) of the lowest-id particle that left the box
-                                    // through a side or the bottom, or -1
+  std::size_t n_lost = 0;     // particles removed because they left through the top of the box
+  std::size_t n_sunk = 0;     // fluid particles removed because they reached x_sink
+  double sunk_volume = 0;     // their volume Σ m/ρ [m² per metre of width]
+  std::int64_t escaped = -1;  // index (after the sort) of the lowest-id particle that left the box
+                              // through a side or the bottom, or -1
   double escaped_x = 0, escaped_z = 0;
   std::uint32_t escaped_id = 0;
   double sort_seconds = 0, list_seconds = 0;  // wall-clock time of the sort and of the lists [s]

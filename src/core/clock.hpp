@@ -6,13 +6,13 @@
 namespace wavesph {
 
 struct Clock {
-  double t = 0;                // simulated time, kept in double precision [s]
-  std::uint64_t step = 0;      // steps taken [-]
-  double dt = 0;               // last step taken [s]
-  double dt_next = 0;          // step proposed for the next step (0 = none yet) [s]
-  std::uint64_t n_lost = 0;    // fluid particles removed after leaving through the top [-]
-  std::uint64_t n_overtopped = 0;   // fluid particles removed in the lee of a structure [-]
-  double overtopped_volume = 0;     // their volume, Σ m/ρ [m³ per metre of width = m²]
+  double t = 0;                    // simulated time, kept in double precision [s]
+  std::uint64_t step = 0;          // steps taken [-]
+  double dt = 0;                   // last step taken [s]
+  double dt_next = 0;              // step proposed for the next step (0 = none yet) [s]
+  std::uint64_t n_lost = 0;        // fluid particles removed after leaving through the top [-]
+  std::uint64_t n_overtopped = 0;  // fluid particles removed in the lee of a structure [-]
+  double overtopped_volume = 0;    // their volume, Σ m/ρ [m³ per metre of width = m²]
 
   // Every member, for checkpoints (v: a StateVisitor of core/stepper.hpp).
   template <class V>

@@ -28,10 +28,10 @@ struct OutputError : std::runtime_error {
 
 enum ExitStatus : int {
   kExitOk = 0,
-  kExitFailure = 1,       // anything else (I/O, internal)
-  kExitBadInput = 2,      // case file or command line
-  kExitNumerical = 3,     // NaN, escape through a wall
-  kExitInterrupted = 4,   // stopped by SIGINT/SIGTERM or DIR/stop after a checkpoint: `wavesph resume` continues
+  kExitFailure = 1,      // anything else (I/O, internal)
+  kExitBadInput = 2,     // case file or command line
+  kExitNumerical = 3,    // NaN, escape through a wall
+  kExitInterrupted = 4,  // stopped by SIGINT/SIGTERM or DIR/stop after a checkpoint: `wavesph resume` continues
 };
 
 }  // namespace wavesph

@@ -6,8 +6,7 @@
 
 namespace wavesph {
 
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 double pc_predict(Particles& s, double dt, Advection u) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());

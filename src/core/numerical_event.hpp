@@ -11,15 +11,15 @@
 namespace wavesph {
 
 struct NumericalEvent {
-  std::string name = {};         // non_finite, density, speed, kinetic_energy, time_step, fluid_lost, escaped,
-                                 // through_wall
+  std::string name = {};  // non_finite, density, speed, kinetic_energy, time_step, fluid_lost, escaped,
+                          // through_wall
   bool fatal = true;
-  double t = 0;                  // [s]
+  double t = 0;  // [s]
   std::uint64_t step = 0;
-  std::int64_t particle = -1;    // the particle's id, −1 for none
+  std::int64_t particle = -1;                                  // the particle's id, −1 for none
   double x = std::numeric_limits<double>::quiet_NaN(), z = x;  // where it is [m]
-  double value = x, limit = x;   // what was measured and the bound it crossed (units of the event)
-  std::string message = {};      // one line: what, which particle, where, when, the likely cause, the knob
+  double value = x, limit = x;  // what was measured and the bound it crossed (units of the event)
+  std::string message = {};     // one line: what, which particle, where, when, the likely cause, the knob
 };
 
 }  // namespace wavesph

@@ -39,8 +39,8 @@ inline double squared_distance(double dx, double dz) {
 // that every pass sums in the same order. Each functor is called from one place: with two call sites GCC
 // stops inlining the pair terms (notes/performance.md).
 template <class OnFluid, class OnWall>
-inline void for_each_pair(const Particles& s, const CellIndex& cells, std::size_t i, double four_h2,
-                          OnFluid&& on_fluid, OnWall&& on_wall) {
+inline void for_each_pair(const Particles& s, const CellIndex& cells, std::size_t i, double four_h2, OnFluid&& on_fluid,
+                          OnWall&& on_wall) {
   const double x_i = s.x[i], z_i = s.z[i];
   cells.for_each_fluid_candidate(i, [&](std::uint32_t j) {
     const double dx = x_i - s.x[j], dz = z_i - s.z[j];

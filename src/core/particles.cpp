@@ -37,7 +37,8 @@ void Particles::permute(std::span<const std::uint32_t> perm) {
 }
 
 std::size_t Particles::bytes_per_particle() {
-  std::size_t bytes = sizeof(double) + sizeof(std::uint32_t) + sizeof(Kind) + sizeof(std::uint8_t);  // the permute buffers
+  std::size_t bytes =
+      sizeof(double) + sizeof(std::uint32_t) + sizeof(Kind) + sizeof(std::uint8_t);  // the permute buffers
   Particles().for_each_field([&](std::string_view, const auto& f, unsigned) {
     bytes += sizeof(typename std::decay_t<decltype(f)>::value_type);
   });

@@ -28,13 +28,13 @@ enum FieldFlag : unsigned {
 
 struct Particles {
   // Identity.
-  std::vector<std::uint32_t> id;   // stable particle id [-]
-  std::vector<Kind> kind;          // [-]
+  std::vector<std::uint32_t> id;  // stable particle id [-]
+  std::vector<Kind> kind;         // [-]
   // State.
-  std::vector<double> x, z;        // position [m]
-  std::vector<double> vx, vz;      // velocity [m/s]
-  std::vector<double> rho;         // density [kg/m^3] (fluid only)
-  std::vector<double> m;           // mass [kg]
+  std::vector<double> x, z;    // position [m]
+  std::vector<double> vx, vz;  // velocity [m/s]
+  std::vector<double> rho;     // density [kg/m^3] (fluid only)
+  std::vector<double> m;       // mass [kg]
   // Position at the last build of the neighbour lists, which holds until a particle has moved half the
   // cell skin from it (core/cell_index.hpp); NaN before the first build [m].
   std::vector<double> x_list, z_list;
@@ -59,15 +59,15 @@ struct Particles {
   // a spacing beyond the wall's last row [m] (dummy walls only; physics/dummy_wall.hpp).
   std::vector<double> wall_leak_depth;
   // Derived quantities and rates, recomputed in every force evaluation.
-  std::vector<double> p;           // pressure [Pa]
-  std::vector<double> c;           // sound speed [m/s]
+  std::vector<double> p;  // pressure [Pa]
+  std::vector<double> c;  // sound speed [m/s]
   // Per-particle factors of the pair sums, so that a pair divides once (fluid only; 0 for walls).
-  std::vector<double> p_rho2;      // P/ρ² [m^5/(kg s^2)]
-  std::vector<double> inv_rho2;    // 1/ρ² [m^6/kg^2]
-  std::vector<double> vol;         // m/ρ, the volume in 2-D [m^2]
-  std::vector<double> ax, az;      // acceleration [m/s^2]
-  std::vector<double> drho;        // density rate [kg/m^3/s]
-  std::vector<double> ux, uz;      // advection velocity dr/dt (XSPH-corrected when on) [m/s]
+  std::vector<double> p_rho2;                              // P/ρ² [m^5/(kg s^2)]
+  std::vector<double> inv_rho2;                            // 1/ρ² [m^6/kg^2]
+  std::vector<double> vol;                                 // m/ρ, the volume in 2-D [m^2]
+  std::vector<double> ax, az;                              // acceleration [m/s^2]
+  std::vector<double> drho;                                // density rate [kg/m^3/s]
+  std::vector<double> ux, uz;                              // advection velocity dr/dt (XSPH-corrected when on) [m/s]
   std::vector<double> tau_new_xx, tau_new_xz, tau_new_zz;  // SPS stress being computed [Pa]
   std::vector<double> ax_caisson;  // x-acceleration from the caisson's wall particles (scenes with one) [m/s^2]
 

@@ -9,13 +9,13 @@ namespace wavesph {
 
 // Seconds spent in each phase [s].
 struct PhaseTimes {
-  double sort = 0;         // cell keys, radix sort, permutation of the fields
-  double lists = 0;        // neighbour lists cut from the cells
-  double filter = 0;       // Shepard filter
-  double pre_passes = 0;   // before the pair loop: pressure update, kernel correction, density diffusion's gradient
-  double pairs = 0;        // the pair loop of the force evaluations
-  double integration = 0;  // integrator, wavemaker, checks of the new state
-  double output = 0;       // after each step: series, snapshots, checkpoints, progress
+  double sort = 0;          // cell keys, radix sort, permutation of the fields
+  double lists = 0;         // neighbour lists cut from the cells
+  double filter = 0;        // Shepard filter
+  double pre_passes = 0;    // before the pair loop: pressure update, kernel correction, density diffusion's gradient
+  double pairs = 0;         // the pair loop of the force evaluations
+  double integration = 0;   // integrator, wavemaker, checks of the new state
+  double output = 0;        // after each step: series, snapshots, checkpoints, progress
   std::uint64_t sorts = 0;  // the sorts, each with its build of the neighbour lists
 
   // The phases timed inside a step's own passes; the rest of a step is `integration`.

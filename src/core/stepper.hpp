@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "core/clock.hpp"
-#include "core/phase_times.hpp"
 #include "core/particles.hpp"
+#include "core/phase_times.hpp"
 
 namespace wavesph {
 class Piston;

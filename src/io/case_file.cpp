@@ -23,7 +23,8 @@ namespace {
 constexpr std::string_view kFilterNames[] = {"shepard", "none"};
 constexpr std::string_view kDiffusionForms[] = {"fourtakas", "antuono"};  // density_diffusion.hpp
 constexpr std::string_view kShapeNames[] = {"rectangle", "polygon", "below_level"};
-constexpr std::string_view kDepthFactorNames[] = {"still_water", "pressure", "pressure_only", "none"};  // WallSpec::DepthFactor
+constexpr std::string_view kDepthFactorNames[] = {"still_water", "pressure", "pressure_only",
+                                                  "none"};  // WallSpec::DepthFactor
 
 // The numerics presets (numerics.preset, cases/README.md): the defaults they give the keys they name; a key
 // the case sets itself wins. "reference" is the reference scheme (shared/DESIGN.md §2). "waves" is the
@@ -34,10 +35,10 @@ constexpr std::string_view kDepthFactorNames[] = {"still_water", "pressure", "pr
 struct NumericsPreset {
   std::string_view name;
   std::string_view kernel;
-  double h_coefficient;       // resolution.h_coefficient
-  double density_diffusion;   // δ
-  std::string_view filter;    // numerics.filter.type
-  std::string_view wall_type; // of every wall (geometry.wall[*].type, breakwater.wall_type)
+  double h_coefficient;        // resolution.h_coefficient
+  double density_diffusion;    // δ
+  std::string_view filter;     // numerics.filter.type
+  std::string_view wall_type;  // of every wall (geometry.wall[*].type, breakwater.wall_type)
 };
 constexpr NumericsPreset kPresets[] = {
     {"reference", "quadratic", 0.92, 0.0, "shepard", "repulsive"},
@@ -53,8 +54,7 @@ std::uint8_t index_in(const Names& names, std::string_view value) {
 
 void read_case_section(TomlSection sec, Case& c) {
   c.name = sec.text("name", std::filesystem::path(c.file).stem().string());
-  sec.check(!c.name.empty() && c.name.find('/') == std::string::npos, "name",
-            "must be a non-empty name without '/'");
+  sec.check(!c.name.empty() && c.name.find('/') == std::string::npos, "name", "must be a non-empty name without '/'");
   c.description = sec.text("description", "");
   sec.finish();
 }
@@ -109,8 +109,8 @@ void read_numerics(TomlSection sec, Case& c) {
   p.wall_nu = sec.real("wall_viscosity", 1e-5);
   sec.check(p.wall_nu >= 0, "wall_viscosity", "must be ≥ 0 [m^2/s] (0 = off)");
   const std::string integrator = sec.choice("integrator", kIntegratorNames, "predictor_corrector");
-  p.integrator = static_cast<Integrator>(std::find(std::begin(kIntegratorNames), std::end(kIntegratorNames), integrator) -
-                                         std::begin(kIntegratorNames));
+  p.integrator = static_cast<Integrator>(
+      std::find(std::begin(kIntegratorNames), std::end(kIntegratorNames), integrator) - std::begin(kIntegratorNames));
   p.verlet_reset = static_cast<int>(sec.integer("verlet_reset_interval", 50));
   sec.check(p.verlet_reset >= 1, "verlet_reset_interval", "must be ≥ 1 [steps]");
   p.cfl = sec.real("cfl", 0.2);
@@ -126,8 +126,7 @@ void read_numerics(TomlSection sec, Case& c) {
   p.density_diffusion = sec.real("density_diffusion", preset.density_diffusion);
   sec.check(p.density_diffusion >= 0 && p.density_diffusion <= 1, "density_diffusion",
             "must be in [0, 1] (δ of the density diffusion term; 0 = off, 0.1 is usual)");
-  p.density_diffusion_renormalised =
-      sec.choice("density_diffusion_form", kDiffusionForms, "fourtakas") == "antuono";
+  p.density_diffusion_renormalised = sec.choice("density_diffusion_form", kDiffusionForms, "fourtakas") == "antuono";
 
   TomlSection f = sec.table("filter");
   const std::string type = f.choice("type", kFilterNames, preset.filter);
@@ -154,7 +153,8 @@ void read_polyline(TomlSection& sec, std::vector<Point>& pts, bool closed, std::
     const Point& b = pts.back();
     if (a != b) {
       sec.fail(key, fmt::format("is closed but does not close: it ends at [{}, {}], not at its first "
-                                "point [{}, {}]", b[0], b[1], a[0], a[1]));
+                                "point [{}, {}]",
+                                b[0], b[1], a[0], a[1]));
     }
     if (pts.size() < 4) sec.fail(key, "a closed polyline needs at least 3 distinct points");
   }
@@ -239,22 +239,26 @@ void read_breakwater(TomlSection sec, Case& c) {
   b.face_x = sec.real("caisson_face_x", 4.34);
   sec.check(b.slope_top_x() > b.toe_x, "caisson_face_x",
             fmt::format("the slope would not rise seawards: caisson_face_x − berm_width = {} m must be beyond "
-                        "mound_toe_x = {} m", b.slope_top_x(), b.toe_x));
+                        "mound_toe_x = {} m",
+                        b.slope_top_x(), b.toe_x));
   // The still water stands over the berm and below the crest: the section of Goda's and Takahashi's
   // formulas (physics/breakwater_formulas.hpp: d > 0 over the berm, h_c ≥ 0).
   const double z_swl = c.z_swl();
   sec.check(z_swl > b.berm_z(), "mound_height",
             fmt::format("the still-water level ({} m, the top of geometry.fluid) must be above the berm "
-                        "(bed_z + mound_height = {} m)", z_swl, b.berm_z()));
+                        "(bed_z + mound_height = {} m)",
+                        z_swl, b.berm_z()));
   b.crest_z = sec.real("caisson_crest_z", 0.566);
   sec.check(b.crest_z > b.berm_z(), "caisson_crest_z",
             fmt::format("must be above the berm (bed_z + mound_height = {} m)", b.berm_z()));
   sec.check(b.crest_z >= z_swl, "caisson_crest_z",
             fmt::format("{} m is below the still-water level ({} m, the top of geometry.fluid): the crest "
-                        "freeboard h_c of the formulas must be ≥ 0", b.crest_z, z_swl));
+                        "freeboard h_c of the formulas must be ≥ 0",
+                        b.crest_z, z_swl));
   b.caisson_width = sec.real("caisson_width", 0.30);
-  sec.check(b.caisson_width >= 2.0 * c.sph.h, "caisson_width",
-            fmt::format("must be ≥ 2h = {:.4g} m (the crest must hold off the water passing over it) [m]", 2.0 * c.sph.h));
+  sec.check(
+      b.caisson_width >= 2.0 * c.sph.h, "caisson_width",
+      fmt::format("must be ≥ 2h = {:.4g} m (the crest must hold off the water passing over it) [m]", 2.0 * c.sph.h));
   b.wall_type = index_in(kWallTypeNames, sec.choice("wall_type", kWallTypeNames, preset_of(c).wall_type));
   constexpr std::string_view kBerms[] = {"mid_mound", "crest"};
   b.berm_at_mid_mound = sec.choice("equivalent_berm", kBerms, "mid_mound") == "mid_mound";
@@ -262,11 +266,13 @@ void read_breakwater(TomlSection sec, Case& c) {
   // The control volumes: defaults in spacings of the lattice (the sensitivity study: notes/caisson_force.md).
   TomlSection f = sec.table("force");
   b.l_int = f.real("l_int", 8.0 * c.sph.dx);
-  f.check(b.l_int > c.sph.dx, "l_int", fmt::format("must be > dx = {} m (no fluid particle is nearer the wall)", c.sph.dx));
+  f.check(b.l_int > c.sph.dx, "l_int",
+          fmt::format("must be > dx = {} m (no fluid particle is nearer the wall)", c.sph.dx));
   b.dy = f.real("dy", 2.0 * c.sph.dx);
   f.check(b.dy > 0 && b.dy <= b.crest_z - b.berm_z(), "dy", "must be > 0 and no more than the face's height [m]");
   b.d_int = f.real("d_int", b.dy);
-  f.check(b.d_int >= c.sph.dx, "d_int", fmt::format("must be ≥ dx = {} m (a volume must be able to hold a particle)", c.sph.dx));
+  f.check(b.d_int >= c.sph.dx, "d_int",
+          fmt::format("must be ≥ dx = {} m (a volume must be able to hold a particle)", c.sph.dx));
   for (TomlSection v : f.tables("variant", false)) {
     BreakwaterSpec::Volumes vol{v.real("l_int", b.l_int), v.real("d_int", b.d_int), v.real("dy", b.dy)};
     v.check(vol.l_int > c.sph.dx, "l_int", fmt::format("must be > dx = {} m", c.sph.dx));
@@ -281,7 +287,8 @@ void read_breakwater(TomlSection sec, Case& c) {
   for (const WallSpec& w : c.walls) {
     if (w.name == "mound" || w.name == "caisson") {
       sec.fail("mound_toe_x", fmt::format("the breakwater draws walls named 'mound' and 'caisson'; {} names a "
-                                          "geometry.wall '{}' already", w.where, w.name));
+                                          "geometry.wall '{}' already",
+                                          w.where, w.name));
     }
   }
   // The case's walls are those of the scene for everything read after this (the depth, the gauges' and the
@@ -353,7 +360,8 @@ void check_wave(TomlSection& sec, const Case& c, const WavemakerSpec& w) {
                         w.height / wave.length, limit, wave.length, wave.kd, limit * wave.length));
   sec.check(w.height > kMinPerHeight * dx, "height",
             fmt::format("H = {:g} m is not more than dx = {:g} m: the particles cannot resolve the wave (the "
-                        "shipped cases have 8–12 particles per height)", w.height, dx));
+                        "shipped cases have 8–12 particles per height)",
+                        w.height, dx));
 }
 
 void read_wavemaker(TomlSection sec, Case& c) {
@@ -366,9 +374,12 @@ void read_wavemaker(TomlSection sec, Case& c) {
   // direction of travel, is on its +x side).
   const std::vector<Point>& pts = it->points;
   bool vertical = !it->closed;
-  for (std::size_t i = 1; i < pts.size(); ++i) vertical = vertical && pts[i][0] == pts[0][0] && pts[i][1] < pts[i - 1][1];
-  sec.check(vertical, "wall", fmt::format("the wall '{}' must be one vertical line drawn from top to bottom "
-                                          "(fluid on its +x side) to be a piston", w.wall));
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    vertical = vertical && pts[i][0] == pts[0][0] && pts[i][1] < pts[i - 1][1];
+  sec.check(vertical, "wall",
+            fmt::format("the wall '{}' must be one vertical line drawn from top to bottom "
+                        "(fluid on its +x side) to be a piston",
+                        w.wall));
   w.x0 = pts.front()[0];
   w.height = sec.real("height");
   sec.check(w.height > 0, "height", "must be > 0 [m]");
@@ -419,7 +430,8 @@ void read_gauges(std::vector<TomlSection> secs, Case& c) {
     spec.where = g.where();
     spec.name = probe_name(g, c.gauges, "G", "gauge");
     spec.x = g.real("x");
-    g.check(spec.x > box[0] && spec.x < box[2], "x", fmt::format("{} m is outside the walls ({} to {} m)", spec.x, box[0], box[2]));
+    g.check(spec.x > box[0] && spec.x < box[2], "x",
+            fmt::format("{} m is outside the walls ({} to {} m)", spec.x, box[0], box[2]));
     g.finish();
     c.gauges.push_back(std::move(spec));
   }
@@ -432,9 +444,11 @@ void read_pressure_probes(std::vector<TomlSection> secs, Case& c) {
     spec.where = g.where();
     spec.name = probe_name(g, c.pressure_probes, "P", "pressure probe");
     spec.x = g.real("x");
-    g.check(spec.x >= box[0] && spec.x <= box[2], "x", fmt::format("{} m is outside the walls ({} to {} m)", spec.x, box[0], box[2]));
+    g.check(spec.x >= box[0] && spec.x <= box[2], "x",
+            fmt::format("{} m is outside the walls ({} to {} m)", spec.x, box[0], box[2]));
     spec.z = g.real("z");
-    g.check(spec.z >= box[1] && spec.z <= box[3], "z", fmt::format("{} m is outside the walls ({} to {} m)", spec.z, box[1], box[3]));
+    g.check(spec.z >= box[1] && spec.z <= box[3], "z",
+            fmt::format("{} m is outside the walls ({} to {} m)", spec.z, box[1], box[3]));
     g.finish();
     c.pressure_probes.push_back(std::move(spec));
   }
@@ -519,13 +533,15 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
 
 double FluidSpec::top() const {
   switch (shape) {
-    case Shape::kRectangle: return max[1];
+    case Shape::kRectangle:
+      return max[1];
     case Shape::kPolygon: {
       double z = -1e300;
       for (const Point& p : points) z = std::max(z, p[1]);
       return z;
     }
-    case Shape::kBelowLevel: return level;
+    case Shape::kBelowLevel:
+      return level;
   }
   return 0;
 }

@@ -95,7 +95,8 @@ class Writer final : public StateVisitor {
     file_.check(H5Pset_chunk(dcpl.id, 1, &chunk) >= 0 && H5Pset_fletcher32(dcpl.id) >= 0, "dataset properties");
     Handle ds{H5Dcreate2(file_.id(), name.c_str(), native_type<T>(), space.id, lcpl_, dcpl.id, H5P_DEFAULT), H5Dclose};
     file_.check(ds.id >= 0, "dataset create");
-    if (n > 0) file_.check(H5Dwrite(ds.id, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0, "dataset write");
+    if (n > 0)
+      file_.check(H5Dwrite(ds.id, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) >= 0, "dataset write");
     const std::uint64_t h = fnv1a64(v.data(), v.size_bytes());
     Handle aspace{H5Screate(H5S_SCALAR), H5Sclose};
     Handle attr{H5Acreate2(ds.id, "fnv1a64", H5T_NATIVE_UINT64, aspace.id, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
@@ -183,7 +184,8 @@ class CheckpointReader {
     if (H5Sget_simple_extent_ndims(space.id) != 1 || H5Sget_simple_extent_dims(space.id, &n, nullptr) < 0) {
       fail(fmt::format("dataset '{}' is not one-dimensional", name), false);
     }
-    if (n > file_size_ / sizeof(T)) fail(fmt::format("dataset '{}' claims more values than the file holds", name), false);
+    if (n > file_size_ / sizeof(T))
+      fail(fmt::format("dataset '{}' claims more values than the file holds", name), false);
     std::vector<T> v(n);
     if (n > 0 && H5Dread(ds.id, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) {
       fail(fmt::format("dataset '{}' does not read back (checksum?): {}", name, hdf5::error_cause()), false);
@@ -208,7 +210,8 @@ class CheckpointReader {
     if (g.id < 0) fail("no group 'state'", false);
     const auto collect = [](hid_t loc, const char* name, const H5L_info_t*, void* out) -> herr_t {
       const Handle obj{H5Oopen(loc, name, H5P_DEFAULT), H5Oclose};
-      if (obj.id >= 0 && H5Iget_type(obj.id) == H5I_DATASET) static_cast<std::vector<std::string>*>(out)->push_back(name);
+      if (obj.id >= 0 && H5Iget_type(obj.id) == H5I_DATASET)
+        static_cast<std::vector<std::string>*>(out)->push_back(name);
       return 0;
     };
     if (H5Lvisit(g.id, H5_INDEX_NAME, H5_ITER_INC, collect, &names) < 0) fail("cannot list 'state'", false);
@@ -255,7 +258,8 @@ Checkpoint Checkpoint::read(const std::string& path) try {
     using T = typename std::decay_t<decltype(f)>::value_type;
     if (!(flags & kState)) return;
     f = r.array<T>(fmt::format("particles/{}", name));
-    if (!first && f.size() != n) r.fail(fmt::format("particles/{}: {} values for {} particles", name, f.size(), n), false);
+    if (!first && f.size() != n)
+      r.fail(fmt::format("particles/{}: {} values for {} particles", name, f.size(), n), false);
     n = f.size();
     first = false;
   });
@@ -284,7 +288,8 @@ class Restorer final : public StateVisitor {
   const typename Map::mapped_type& find(const Map& m, std::string_view name) const {
     const auto it = m.find(name);
     if (it == m.end()) {
-      throw CheckpointError(fmt::format("checkpoint {}: no value '{}' (written by an older layout?)", path_, name), true);
+      throw CheckpointError(fmt::format("checkpoint {}: no value '{}' (written by an older layout?)", path_, name),
+                            true);
     }
     return it->second;
   }

@@ -44,8 +44,8 @@ void CsvSeries::sync() { check(std::fflush(f_) == 0 && ::fsync(::fileno(f_)) == 
 void CsvSeries::truncate(std::uint64_t bytes) {
   const std::uint64_t now = size();
   if (now < bytes) {
-    throw OutputError(fmt::format("cannot continue {}: it has {} bytes, fewer than the {} at the checkpoint", path_,
-                                  now, bytes));
+    throw OutputError(
+        fmt::format("cannot continue {}: it has {} bytes, fewer than the {} at the checkpoint", path_, now, bytes));
   }
   check(::ftruncate(::fileno(f_), static_cast<off_t>(bytes)) == 0, "truncate");
 }

@@ -69,8 +69,8 @@ CsvTable read_csv_table(const std::string& path) {
       continue;
     }
     if (short_line_no) {
-      throw InputError(fmt::format("{}:{}: {} cells for {} columns", path, short_line_no, split(short_line).size(),
-                                   cols.size()));
+      throw InputError(
+          fmt::format("{}:{}: {} cells for {} columns", path, short_line_no, split(short_line).size(), cols.size()));
     }
     if (cells.size() < cols.size()) {  // an error unless it is the last line
       short_line = line;
@@ -83,7 +83,8 @@ CsvTable read_csv_table(const std::string& path) {
     for (std::size_t k = 0; k < cells.size(); ++k) {
       double v = 0;
       if (!parse_number(cells[k], v)) {
-        throw InputError(fmt::format("{}:{}: column '{}': '{}' is not a number", path, line_no, csv.columns[k], cells[k]));
+        throw InputError(
+            fmt::format("{}:{}: column '{}': '{}' is not a number", path, line_no, csv.columns[k], cells[k]));
       }
       cols[k]->push_back(v);
     }

@@ -10,9 +10,9 @@ namespace wavesph {
 
 struct CsvTable {
   std::string path;
-  std::vector<std::string> columns;                  // in file order
-  std::map<std::string, std::vector<double>> data;   // column name → values, one per row
-  std::vector<std::size_t> lines;                    // the file's line number of each row (from 1)
+  std::vector<std::string> columns;                 // in file order
+  std::map<std::string, std::vector<double>> data;  // column name → values, one per row
+  std::vector<std::size_t> lines;                   // the file's line number of each row (from 1)
 
   bool has(const std::string& column) const { return data.count(column) != 0; }
   // The column; InputError "PATH: no column 'NAME'" when there is none.

@@ -20,16 +20,17 @@ std::string breakwater_text(const BreakwaterSection& s, const BreakwaterAssessme
   const TakahashiCoefficient& c = a.takahashi.coefficient;
   const GodaPressure& t = a.takahashi.pressure;
   std::string r;
-  r += fmt::format("breakwater      h = {:g} m, d = {:g} m, h′ = {:g} m, h_c = {:g} m, B_M = {:g} m, mound {:g} m "
-                   "at 1:{:.3g}\n",
-                   s.h, s.d, s.h_prime, s.h_c, s.B_M, s.mound_height, s.cot_slope);
-  r += fmt::format("PROVERBS map    h_b* = {:.4f}, H_s* = {:.4f} (H = {:g} m), B* = {:.4f} (B_eq = {:.4g} m, "
-                   "{} width)\n",
-                   m.hb_star, m.Hs_star, a.wave.wave.height, m.B_star, m.B_eq,
-                   berm_width_name(opt.berm_width));
+  r += fmt::format(
+      "breakwater      h = {:g} m, d = {:g} m, h′ = {:g} m, h_c = {:g} m, B_M = {:g} m, mound {:g} m "
+      "at 1:{:.3g}\n",
+      s.h, s.d, s.h_prime, s.h_c, s.B_M, s.mound_height, s.cot_slope);
+  r += fmt::format(
+      "PROVERBS map    h_b* = {:.4f}, H_s* = {:.4f} (H = {:g} m), B* = {:.4f} (B_eq = {:.4g} m, "
+      "{} width)\n",
+      m.hb_star, m.Hs_star, a.wave.wave.height, m.B_star, m.B_eq, berm_width_name(opt.berm_width));
   r += fmt::format("                {}: {} → regime {}\n", m.structure, m.label, regime_name(m.regime));
-  r += fmt::format("design wave     H_D = {:g}·H = {:.5g} m, L = {:.5f} m at h\n", opt.design_height_factor,
-                   a.wave.H_D, a.wave.wave.length);
+  r += fmt::format("design wave     H_D = {:g}·H = {:.5g} m, L = {:.5f} m at h\n", opt.design_height_factor, a.wave.H_D,
+                   a.wave.wave.length);
   r += fmt::format("Goda            η* = {:.4g} m, α1 = {:.4f}, α2 = {:.4f}, α3 = {:.4f}\n", g.eta_star, g.alpha1,
                    g.alpha2, g.alpha3);
   r += pressure_line(g);
@@ -70,7 +71,8 @@ std::string formulas_text(const PistonParams& p, const std::optional<BreakwaterS
                           const FormulasOptions& opt) {
   const LinearWave& w = p.wave;
   std::string s;
-  s += fmt::format("wave            H = {:g} m, T = {:g} s in d = {:.5g} m (linear theory)\n", w.height, w.period, w.depth);
+  s += fmt::format("wave            H = {:g} m, T = {:g} s in d = {:.5g} m (linear theory)\n", w.height, w.period,
+                   w.depth);
   s += fmt::format("wavelength L    {:.5f} m (k = {:.5f} 1/m, kd = {:.4f}, d/L = {:.4f})\n", w.length, w.k, w.kd,
                    w.depth / w.length);
   s += fmt::format("celerity C      {:.5f} m/s, group velocity C_g = {:.5f} m/s\n", w.celerity, w.group_velocity);
@@ -88,8 +90,8 @@ std::string formulas_json(const PistonParams& p, const std::optional<BreakwaterS
       "{{\"height\": {:.17g}, \"period\": {:.17g}, \"depth\": {:.17g}, \"omega\": {:.17g}, \"L\": {:.17g}, "
       "\"k\": {:.17g}, \"kd\": {:.17g}, \"celerity\": {:.17g}, \"group_velocity\": {:.17g}, \"stroke\": {:.17g}, "
       "\"paddle_amplitude\": {:.17g}{}}}\n",
-      w.height, w.period, w.depth, w.omega, w.length, w.k, w.kd, w.celerity, w.group_velocity, w.stroke,
-      0.5 * w.stroke, breakwater ? breakwater_json(assess(p, *breakwater, opt), opt) : std::string());
+      w.height, w.period, w.depth, w.omega, w.length, w.k, w.kd, w.celerity, w.group_velocity, w.stroke, 0.5 * w.stroke,
+      breakwater ? breakwater_json(assess(p, *breakwater, opt), opt) : std::string());
 }
 
 }  // namespace wavesph

@@ -12,9 +12,9 @@
 namespace wavesph {
 
 struct FormulasOptions {
-  double design_height_factor = 1.0;  // H_D = factor·H (1.8 by the random-wave convention) [-], > 0
+  double design_height_factor = 1.0;              // H_D = factor·H (1.8 by the random-wave convention) [-], > 0
   BermWidth berm_width = BermWidth::kEquivalent;  // B_eq of the PROVERBS map
-  double rho = 1000;                  // water density in Goda's pressures [kg/m³]
+  double rho = 1000;                              // water density in Goda's pressures [kg/m³]
 };
 
 // Human-readable lines. The breakwater block uses the paddle's target wave (H, T) at the section's depth h.

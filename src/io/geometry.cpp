@@ -137,15 +137,18 @@ void check_particle_count(const Case& c) {
   const double n = particle_estimate(c);
   constexpr double kMaxId = std::numeric_limits<std::uint32_t>::max();
   if (n > kMaxId) {
-    throw InputError(fmt::format("{}: resolution.dx: {:g} m makes about {:.3g} particles, more than the {:.0f} that "
-                                 "a particle id (32 bits) can number", c.dx_where, dx, n, kMaxId));
+    throw InputError(
+        fmt::format("{}: resolution.dx: {:g} m makes about {:.3g} particles, more than the {:.0f} that "
+                    "a particle id (32 bits) can number",
+                    c.dx_where, dx, n, kMaxId));
   }
   const double bytes = n * static_cast<double>(Particles::bytes_per_particle());
   const std::optional<double> available = available_memory();
   if (available && bytes > *available) {
-    throw InputError(fmt::format("{}: resolution.dx: {:g} m makes about {:.3g} particles, which need at least "
-                                 "{:.3g} GB ({} B each), more than the {:.3g} GB of memory available", c.dx_where, dx,
-                                 n, bytes / 1e9, Particles::bytes_per_particle(), *available / 1e9));
+    throw InputError(
+        fmt::format("{}: resolution.dx: {:g} m makes about {:.3g} particles, which need at least "
+                    "{:.3g} GB ({} B each), more than the {:.3g} GB of memory available",
+                    c.dx_where, dx, n, bytes / 1e9, Particles::bytes_per_particle(), *available / 1e9));
   }
 }
 
@@ -329,9 +332,11 @@ PistonParams piston_params(const Case& c, const SphParams& sph, double walls_x_l
   p.drift_time = w.drift_time;
   p.g = c.gravity;
   if (walls_x_lo > p.x0 - p.wave.stroke) {
-    throw InputError(fmt::format("{}: wavemaker: the walls must reach at least one stroke (S = {:.4g} m) behind "
-                                 "the paddle, to x ≤ {:.4g} m, so that the bed is under it as it moves; they "
-                                 "start at x = {:.4g} m", w.where, p.wave.stroke, p.x0 - p.wave.stroke, walls_x_lo));
+    throw InputError(
+        fmt::format("{}: wavemaker: the walls must reach at least one stroke (S = {:.4g} m) behind "
+                    "the paddle, to x ≤ {:.4g} m, so that the bed is under it as it moves; they "
+                    "start at x = {:.4g} m",
+                    w.where, p.wave.stroke, p.x0 - p.wave.stroke, walls_x_lo));
   }
   return p;
 }
@@ -403,20 +408,23 @@ void add_fluid(const Case& c, const std::vector<WallSpec>& walls, const Box& box
   std::vector<Point> placed;
   for (const FluidSpec& f : c.fluids) {
     if (f.shape == FluidSpec::Shape::kBelowLevel && f.level > box.z_hi + tol) {
-      throw InputError(fmt::format("{}: {}.level: {} m is above the top of the walls ({} m): the fluid would lie "
-                                   "outside the walls", f.where, f.path, f.level, box.z_hi));
+      throw InputError(
+          fmt::format("{}: {}.level: {} m is above the top of the walls ({} m): the fluid would lie "
+                      "outside the walls",
+                      f.where, f.path, f.level, box.z_hi));
     }
     const Box b = region_box(f, box);
     if (!(b.x_lo < b.x_hi && b.z_lo < b.z_hi)) {
-      throw InputError(fmt::format("{}: {}: the fluid region [{}, {}] x [{}, {}] m is empty (within the walls, which "
-                                   "span [{}, {}] x [{}, {}] m)", f.where, f.path, b.x_lo, b.x_hi, b.z_lo, b.z_hi,
-                                   box.x_lo, box.x_hi, box.z_lo, box.z_hi));
+      throw InputError(
+          fmt::format("{}: {}: the fluid region [{}, {}] x [{}, {}] m is empty (within the walls, which "
+                      "span [{}, {}] x [{}, {}] m)",
+                      f.where, f.path, b.x_lo, b.x_hi, b.z_lo, b.z_hi, box.x_lo, box.x_hi, box.z_lo, box.z_hi));
     }
-    if (b.x_lo < box.x_lo - tol || b.x_hi > box.x_hi + tol || b.z_lo < box.z_lo - tol ||
-        b.z_hi > box.z_hi + tol) {
-      throw InputError(fmt::format("{}: {}: the fluid region [{}, {}] x [{}, {}] m lies outside the walls "
-                                   "(they span [{}, {}] x [{}, {}] m)", f.where, f.path, b.x_lo, b.x_hi, b.z_lo,
-                                   b.z_hi, box.x_lo, box.x_hi, box.z_lo, box.z_hi));
+    if (b.x_lo < box.x_lo - tol || b.x_hi > box.x_hi + tol || b.z_lo < box.z_lo - tol || b.z_hi > box.z_hi + tol) {
+      throw InputError(
+          fmt::format("{}: {}: the fluid region [{}, {}] x [{}, {}] m lies outside the walls "
+                      "(they span [{}, {}] x [{}, {}] m)",
+                      f.where, f.path, b.x_lo, b.x_hi, b.z_lo, b.z_hi, box.x_lo, box.x_hi, box.z_lo, box.z_hi));
     }
     const double top = f.top();
     const long i0 = static_cast<long>(std::floor(b.x_lo / dx)), i1 = static_cast<long>(std::ceil(b.x_hi / dx));
@@ -431,8 +439,10 @@ void add_fluid(const Case& c, const std::vector<WallSpec>& walls, const Box& box
         const double d = signed_wall_distance(walls, p);
         if (d < -tol) {
           if (f.shape == FluidSpec::Shape::kBelowLevel) continue;  // "inside the walls" by definition
-          throw InputError(fmt::format("{}: {}: the fluid reaches outside the walls (the point [{:.6g}, {:.6g}] "
-                                       "m is on the solid side of the nearest wall)", f.where, f.path, p[0], p[1]));
+          throw InputError(
+              fmt::format("{}: {}: the fluid reaches outside the walls (the point [{:.6g}, {:.6g}] "
+                          "m is on the solid side of the nearest wall)",
+                          f.where, f.path, p[0], p[1]));
         }
         if (d < 0.5 * dx - tol) {
           ++sc.n_near_wall;
@@ -445,8 +455,8 @@ void add_fluid(const Case& c, const std::vector<WallSpec>& walls, const Box& box
       }
     }
     if (n_here == 0) {
-      throw InputError(fmt::format("{}: {}: the region holds no lattice point at dx = {} m inside the walls",
-                                   f.where, f.path, dx));
+      throw InputError(
+          fmt::format("{}: {}: the region holds no lattice point at dx = {} m inside the walls", f.where, f.path, dx));
     }
   }
   // Overlapping regions would stack two particles on one lattice point.
@@ -471,8 +481,11 @@ void add_walls(const Case& c, const std::vector<WallSpec>& walls, Scene& sc) {
     const bool paddle = c.wavemaker && c.wavemaker->wall == w.name;
     const bool caisson = c.breakwater && w.name == "caisson";
     const std::size_t first = sc.particles.size();
-    add_wall(sc.particles, w, paddle ? Kind::kPiston : caisson ? Kind::kCaisson : Kind::kWall, c.wall_spacing,
-             wall_mass, c.sph.rho0);
+    add_wall(sc.particles, w,
+             paddle    ? Kind::kPiston
+             : caisson ? Kind::kCaisson
+                       : Kind::kWall,
+             c.wall_spacing, wall_mass, c.sph.rho0);
     if (w.type != kRepulsiveWallType) {
       add_dummy_layers(sc.particles, first, w, wall_corners(walls, iw), dummy_layers(w, dx, c.sph.h), dx, c.sph.rho0,
                        paddle ? w.points[0][0] - c.walls[iw].points[0][0] : 0.0, dummy_points);
@@ -509,9 +522,13 @@ void add_breakwater(const BreakwaterSpec& b, const std::vector<WallSpec>& walls,
   }
   // The caisson stands on the berm: its base is as deep as the berm (h′ = d).
   const double over_berm = sc.sph.z_swl - b.berm_z();
-  sc.section = BreakwaterSection{.h = sc.sph.depth, .d = over_berm, .h_prime = over_berm,
-                                 .h_c = b.crest_z - sc.sph.z_swl, .B_M = b.berm_width,
-                                 .mound_height = b.mound_height, .cot_slope = b.cot_slope()};
+  sc.section = BreakwaterSection{.h = sc.sph.depth,
+                                 .d = over_berm,
+                                 .h_prime = over_berm,
+                                 .h_c = b.crest_z - sc.sph.z_swl,
+                                 .B_M = b.berm_width,
+                                 .mound_height = b.mound_height,
+                                 .cot_slope = b.cot_slope()};
   sc.berm_width = b.berm_at_mid_mound ? BermWidth::kEquivalent : BermWidth::kCrest;
 }
 
@@ -519,8 +536,10 @@ void add_breakwater(const BreakwaterSpec& b, const std::vector<WallSpec>& walls,
 
 std::vector<WallSpec> breakwater_walls(const BreakwaterSpec& b) {
   std::vector<WallSpec> walls;
-  walls.push_back({"mound", {{b.toe_x, b.bed_z}, {b.slope_top_x(), b.berm_z()}, {b.face_x, b.berm_z()}}, false, b.where});
-  walls.push_back({"caisson", {{b.face_x, b.berm_z()}, {b.face_x, b.crest_z}, {b.back_x(), b.crest_z}}, false, b.where});
+  walls.push_back(
+      {"mound", {{b.toe_x, b.bed_z}, {b.slope_top_x(), b.berm_z()}, {b.face_x, b.berm_z()}}, false, b.where});
+  walls.push_back(
+      {"caisson", {{b.face_x, b.berm_z()}, {b.face_x, b.crest_z}, {b.back_x(), b.crest_z}}, false, b.where});
   for (WallSpec& w : walls) w.type = b.wall_type;
   return walls;
 }
@@ -533,8 +552,10 @@ Scene build_scene(const Case& c) {
   sc.sph.z_swl = c.z_swl();
   sc.sph.depth = c.depth();
   if (!(sc.sph.depth > 0)) {
-    throw InputError(fmt::format("{}: geometry.fluid: the fluid's top ({} m) is not above the lowest wall "
-                                 "point ({} m)", c.file, sc.sph.z_swl, c.z_bed()));
+    throw InputError(
+        fmt::format("{}: geometry.fluid: the fluid's top ({} m) is not above the lowest wall "
+                    "point ({} m)",
+                    c.file, sc.sph.z_swl, c.z_bed()));
   }
   sc.sph.c0 = c.sph.sound_coef * std::sqrt(c.gravity * sc.sph.depth);
   const std::vector<WallSpec> walls = scene_walls(c, sc);

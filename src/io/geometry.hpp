@@ -1,7 +1,7 @@
 // From a validated case to particles: walls as rows of particles along the polylines (normals from their
-// neighbours along the wall; a dummy-particle wall has more rows behind it, physics/dummy_wall.hpp), fluid on a square lattice at dx with hydrostatic density
-// (DESIGN.md §2, "Initial state"). Geometry errors (fluid outside the walls…) are InputErrors naming the
-// table they come from.
+// neighbours along the wall; a dummy-particle wall has more rows behind it, physics/dummy_wall.hpp), fluid on a square
+// lattice at dx with hydrostatic density (DESIGN.md §2, "Initial state"). Geometry errors (fluid outside the walls…)
+// are InputErrors naming the table they come from.
 #pragma once
 
 #include <cstddef>
@@ -18,15 +18,15 @@ namespace wavesph {
 
 struct Scene {
   Particles particles;
-  SphParams sph;               // with c0, depth and z_swl filled in
+  SphParams sph;  // with c0, depth and z_swl filled in
   CellGrid grid;
   std::size_t n_fluid = 0, n_wall = 0;
-  std::size_t n_near_wall = 0;  // lattice points left empty because they were within dx/2 of a wall
-  double lattice_shift = 0;     // how far the dummy walls' vertices moved onto the lattice, at most [m]
-  std::optional<PistonParams> piston;  // the wavemaker, with its wave at the scene's depth
-  std::optional<CaissonFace> caisson;  // the breakwater's caisson face, where the force is measured
+  std::size_t n_near_wall = 0;                // lattice points left empty because they were within dx/2 of a wall
+  double lattice_shift = 0;                   // how far the dummy walls' vertices moved onto the lattice, at most [m]
+  std::optional<PistonParams> piston;         // the wavemaker, with its wave at the scene's depth
+  std::optional<CaissonFace> caisson;         // the breakwater's caisson face, where the force is measured
   std::vector<CaissonFace> caisson_variants;  // the same face with other control volumes (sensitivity)
-  std::optional<BreakwaterSection> section;  // the breakwater as the design formulas see it
+  std::optional<BreakwaterSection> section;   // the breakwater as the design formulas see it
   BermWidth berm_width = BermWidth::kEquivalent;  // the B_eq its PROVERBS map uses
 };
 

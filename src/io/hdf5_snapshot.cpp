@@ -47,7 +47,8 @@ void write_snapshot(const std::string& path, const Particles& s, double time, st
     Handle ds{H5Dcreate2(file.id(), nm.c_str(), native_type<T>(), space.id, H5P_DEFAULT, dcpl.id, H5P_DEFAULT),
               H5Dclose};
     file.check(ds.id >= 0, "dataset create");
-    if (n > 0) file.check(H5Dwrite(ds.id, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, f.data()) >= 0, "dataset write");
+    if (n > 0)
+      file.check(H5Dwrite(ds.id, native_type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, f.data()) >= 0, "dataset write");
   });
   write_scalar_attr(file, "time", H5T_NATIVE_DOUBLE, &time);
   write_scalar_attr(file, "step", H5T_NATIVE_UINT64, &step);
@@ -99,21 +100,28 @@ void XdmfIndex::write(const Particles& s) {
       if (flags & kOutput) fields_.emplace_back(std::string(name), xdmf_type<T>());
     });
   }
-  std::string x = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-                  "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  std::string x =
+      "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+      "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   for (const Entry& e : entries_) {
-    x += fmt::format("   <Grid Name=\"t={:.6f}\" GridType=\"Uniform\">\n    <Time Value=\"{:.17g}\"/>\n"
-                     "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\"/>\n"
-                     "    <Geometry GeometryType=\"X_Y\">\n", e.time, e.time, e.n);
+    x += fmt::format(
+        "   <Grid Name=\"t={:.6f}\" GridType=\"Uniform\">\n    <Time Value=\"{:.17g}\"/>\n"
+        "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"{}\"/>\n"
+        "    <Geometry GeometryType=\"X_Y\">\n",
+        e.time, e.time, e.n);
     for (const char* c : {"x", "z"}) {
-      x += fmt::format("     <DataItem Dimensions=\"{}\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-                       "{}:/{}</DataItem>\n", e.n, e.file, c);
+      x += fmt::format(
+          "     <DataItem Dimensions=\"{}\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+          "{}:/{}</DataItem>\n",
+          e.n, e.file, c);
     }
     x += "    </Geometry>\n";
     for (const auto& [name, type] : fields_) {
-      x += fmt::format("    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">\n"
-                       "     <DataItem Dimensions=\"{}\" {} Format=\"HDF\">{}:/{}</DataItem>\n"
-                       "    </Attribute>\n", name, e.n, type, e.file, name);
+      x += fmt::format(
+          "    <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+          "     <DataItem Dimensions=\"{}\" {} Format=\"HDF\">{}:/{}</DataItem>\n"
+          "    </Attribute>\n",
+          name, e.n, type, e.file, name);
     }
     x += "   </Grid>\n";
   }

@@ -53,7 +53,8 @@ MemoryFile::~MemoryFile() {
 void MemoryFile::check(bool ok, const char* step) const {
   if (ok) return;
   const std::string cause = error_cause();
-  throw OutputError(fmt::format("cannot write {} {}: {} failed{}{}", what_, path_, step, cause.empty() ? "" : ": ", cause));
+  throw OutputError(
+      fmt::format("cannot write {} {}: {} failed{}{}", what_, path_, step, cause.empty() ? "" : ": ", cause));
 }
 
 namespace {
@@ -130,7 +131,8 @@ void MemoryFile::commit(bool durable, const std::function<void(std::span<char> i
     if (dfd < 0 || ::fsync(dfd) != 0) {
       const int e = errno;
       if (dfd >= 0) ::close(dfd);
-      throw OutputError(fmt::format("cannot write {} {}: fsync of its directory failed: {}", what_, path_, std::strerror(e)));
+      throw OutputError(
+          fmt::format("cannot write {} {}: fsync of its directory failed: {}", what_, path_, std::strerror(e)));
     }
     ::close(dfd);
   }

@@ -7,8 +7,8 @@
 #include <functional>
 #include <span>
 #include <string>
-#include <utility>
 #include <type_traits>
+#include <utility>
 
 namespace wavesph::hdf5 {
 

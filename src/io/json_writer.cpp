@@ -24,8 +24,10 @@ JsonWriter& JsonWriter::key_then(std::string_view key) {
 }
 
 JsonWriter& JsonWriter::open(std::string_view key, char bracket) {
-  if (key.empty()) next();
-  else key_then(key);
+  if (key.empty())
+    next();
+  else
+    key_then(key);
   out_ += bracket;
   counts_.push_back(0);
   return *this;
@@ -54,13 +56,23 @@ JsonWriter& JsonWriter::string(std::string_view v) {
   out_ += '"';
   for (const char c : v) {
     switch (c) {
-      case '"': out_ += "\\\""; break;
-      case '\\': out_ += "\\\\"; break;
-      case '\n': out_ += "\\n"; break;
-      case '\t': out_ += "\\t"; break;
+      case '"':
+        out_ += "\\\"";
+        break;
+      case '\\':
+        out_ += "\\\\";
+        break;
+      case '\n':
+        out_ += "\\n";
+        break;
+      case '\t':
+        out_ += "\\t";
+        break;
       default:
-        if (static_cast<unsigned char>(c) < 0x20) out_ += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
-        else out_ += c;
+        if (static_cast<unsigned char>(c) < 0x20)
+          out_ += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
+        else
+          out_ += c;
     }
   }
   out_ += '"';

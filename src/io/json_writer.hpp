@@ -40,8 +40,10 @@ class JsonWriter {
  private:
   template <std::integral T>
   JsonWriter& integer(T v) {
-    if constexpr (std::same_as<T, bool>) return raw(v ? "true" : "false");
-    else return raw(std::to_string(v));
+    if constexpr (std::same_as<T, bool>)
+      return raw(v ? "true" : "false");
+    else
+      return raw(std::to_string(v));
   }
   JsonWriter& key_then(std::string_view key);  // the separator, indentation and "key": of a member
   JsonWriter& next();                          // the separator and indentation of an element

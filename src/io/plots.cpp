@@ -42,7 +42,8 @@ int run_script(const std::string& interpreter, const std::vector<std::string>& a
     return -1;
   }
   // An interpreter that exits before reading its script must not kill us with SIGPIPE.
-  struct sigaction ignore {}, old {};
+  struct sigaction ignore {
+  }, old{};
   ignore.sa_handler = SIG_IGN;
   sigaction(SIGPIPE, &ignore, &old);
   for (std::size_t done = 0; done < script.size();) {
@@ -66,8 +67,10 @@ std::string draw_plots(const std::vector<std::string>& run_dirs, const std::stri
   const char* env = std::getenv("WAVESPH_PYTHON");
   const std::string python = env && *env ? env : "/usr/bin/python3";
   if (access(python.c_str(), X_OK) != 0) {
-    return fmt::format("plots skipped: no {} (the report's tables are complete; scripts/analyze_plots.py draws the "
-                       "plots later)", python);
+    return fmt::format(
+        "plots skipped: no {} (the report's tables are complete; scripts/analyze_plots.py draws the "
+        "plots later)",
+        python);
   }
   std::vector<std::string> args = run_dirs;
   if (!sweep_dir.empty()) args.insert(args.end(), {"--sweep", sweep_dir});

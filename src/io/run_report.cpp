@@ -28,8 +28,8 @@ double value_or_nan(const std::optional<Peak>& p) { return p ? p->value : kNaN; 
 double time_or_nan(const std::optional<Peak>& p) { return p ? p->t : kNaN; }
 
 std::string stats_row(const std::string& label, const PeakStats& s) {
-  return fmt::format("| {} | {} | {} | {} | {} | {} |\n", label, s.count, num(s.mean, 1), num(s.std, 1),
-                     num(s.max, 1), num(s.min, 1));
+  return fmt::format("| {} | {} | {} | {} | {} | {} |\n", label, s.count, num(s.mean, 1), num(s.std, 1), num(s.max, 1),
+                     num(s.min, 1));
 }
 
 // The formulas block of a run with a [breakwater]: breakwater_formulas() in summary.md (in summary.json:
@@ -39,10 +39,11 @@ std::string formulas_markdown(const std::optional<FormulaComparison>& f, const R
   if (!f) {
     return s + "Not available: the scene gives no breakwater section for the formulas (io/geometry.hpp).\n\n";
   }
-  s += fmt::format("PROVERBS regime: **{}** with the target height H = {} m, **{}** with the measured height "
-                   "H = {} m (h_b* = {}, H_s* = {}, B* = {}).\n\n",
-                   f->regime_target, num(r.height, 4), f->regime_measured, num(r.structure_height(), 4),
-                   sig(f->h_b_star), sig(f->H_s_star), sig(f->B_star));
+  s += fmt::format(
+      "PROVERBS regime: **{}** with the target height H = {} m, **{}** with the measured height "
+      "H = {} m (h_b* = {}, H_s* = {}, B* = {}).\n\n",
+      f->regime_target, num(r.height, 4), f->regime_measured, num(r.structure_height(), 4), sig(f->h_b_star),
+      sig(f->H_s_star), sig(f->B_star));
   s += fmt::format("| F [N/m] | target H_D = {} m | measured H_D = {} m |\n|---|---|---|\n", num(f->design_height, 4),
                    num(f->measured_height, 4));
   s += fmt::format("| Goda (1974/2000) | {} | {} |\n", num(f->goda_F, 1), num(f->goda_F_measured, 1));
@@ -70,7 +71,8 @@ std::string rule_text(const RunAnalysis& r) {
 
 // The caisson force's statistics.
 std::string force_markdown(const RunAnalysis& r) {
-  std::string s = "## Horizontal force on the caisson [N/m]\n\n| | waves | mean | std | max | min |\n|---|---|---|---|---|---|\n";
+  std::string s =
+      "## Horizontal force on the caisson [N/m]\n\n| | waves | mean | std | max | min |\n|---|---|---|---|---|---|\n";
   s += stats_row("F1, control volume", r.cv.f1) + stats_row("F2, control volume", r.cv.f2);
   if (r.has_wall) s += stats_row("F1, wall reaction", r.wall.f1) + stats_row("F2, wall reaction", r.wall.f2);
   s += stats_row("raw maximum per wave, control volume", r.cv.raw_max);
@@ -92,22 +94,25 @@ std::string gauges_markdown(const RunAnalysis& r) {
     }
     if (r.incident) {
       const IncidentReflected& w = *r.incident;
-      s += fmt::format("\nIncident and reflected waves, from the first harmonic at {} (the gauges where the depth is "
-                       "d; least squares of Mansard & Funke 1980, for two gauges that of Goda & Suzuki 1976): "
-                       "H_I = {} m ({} and {} m over the two halves of the window), H_R = {} m, K_r = {:.3f}.\n",
-                       fmt::join(r.separation_gauges, ", "), num(w.incident, 4), num(r.incident_halves[0], 4),
-                       num(r.incident_halves[1], 4), num(w.reflected, 4), w.coefficient);
-      s += fmt::format("\nHeight reaching the structure: the incident H_I = {} m, {:.2f} × the target (a "
-                       "first-harmonic height). The zero-crossing heights above hold the reflected wave too, and "
-                       "near a node of the standing wave a gauge counts two waves a period.\n\n",
-                       num(w.incident, 4), w.incident / r.height);
+      s += fmt::format(
+          "\nIncident and reflected waves, from the first harmonic at {} (the gauges where the depth is "
+          "d; least squares of Mansard & Funke 1980, for two gauges that of Goda & Suzuki 1976): "
+          "H_I = {} m ({} and {} m over the two halves of the window), H_R = {} m, K_r = {:.3f}.\n",
+          fmt::join(r.separation_gauges, ", "), num(w.incident, 4), num(r.incident_halves[0], 4),
+          num(r.incident_halves[1], 4), num(w.reflected, 4), w.coefficient);
+      s += fmt::format(
+          "\nHeight reaching the structure: the incident H_I = {} m, {:.2f} × the target (a "
+          "first-harmonic height). The zero-crossing heights above hold the reflected wave too, and "
+          "near a node of the standing wave a gauge counts two waves a period.\n\n",
+          num(w.incident, 4), w.incident / r.height);
     } else {
       s += fmt::format("\nIncident and reflected waves not separated: {}.\n", r.separation_note);
       if (r.structure_gauge) {
         const GaugeHeights& g = r.gauges[*r.structure_gauge];
-        s += fmt::format("\nHeight reaching the structure: H = {} m at {} (the gauge nearest the structure), "
-                         "{:.2f} × the target; it holds the reflected wave too.\n",
-                         num(g.mean, 4), g.name, g.mean / r.height);
+        s += fmt::format(
+            "\nHeight reaching the structure: H = {} m at {} (the gauge nearest the structure), "
+            "{:.2f} × the target; it holds the reflected wave too.\n",
+            num(g.mean, 4), g.name, g.mean / r.height);
       }
       s += "\n";
     }
@@ -117,8 +122,9 @@ std::string gauges_markdown(const RunAnalysis& r) {
 
 // The gauges' level ranges (a run without a wavemaker).
 std::string levels_markdown(const RunAnalysis& r) {
-  std::string s = "## Free surface at the gauges\n\nη = z_s − d [m]; the series in `series/gauges.csv`.\n\n"
-                  "| gauge | x [m] | η min | η max | η at the end |\n|---|---|---|---|---|\n";
+  std::string s =
+      "## Free surface at the gauges\n\nη = z_s − d [m]; the series in `series/gauges.csv`.\n\n"
+      "| gauge | x [m] | η min | η max | η at the end |\n|---|---|---|---|---|\n";
   for (const GaugeLevels& l : r.levels) {
     s += fmt::format("| {} | {} | {} | {} | {} |\n", l.name, num(l.x, 3), num(l.min, 4), num(l.max, 4), num(l.last, 4));
   }
@@ -153,15 +159,17 @@ std::string run_markdown(const RunAnalysis& r) {
   }
   if (r.breakwater) {
     const BreakwaterSpec& b = *r.breakwater;
-    s += fmt::format("Breakwater: mound toe x = {} m, mound height {} m, berm {} m, caisson face x = {} m, crest "
-                     "z = {} m; control volumes l_int = {} m, d_int = {} m, dy = {} m.\n",
-                     sig(b.toe_x), sig(b.mound_height), sig(b.berm_width), sig(b.face_x),
-                     sig(b.crest_z), sig(b.l_int), sig(b.d_int), sig(b.dy));
+    s += fmt::format(
+        "Breakwater: mound toe x = {} m, mound height {} m, berm {} m, caisson face x = {} m, crest "
+        "z = {} m; control volumes l_int = {} m, d_int = {} m, dy = {} m.\n",
+        sig(b.toe_x), sig(b.mound_height), sig(b.berm_width), sig(b.face_x), sig(b.crest_z), sig(b.l_int), sig(b.d_int),
+        sig(b.dy));
   }
   if (r.has_force) {
-    s += fmt::format("Force series: {} samples every {:.4g} s, t = {:g} to {:g} s; {} whole waves, {} from t = {:g} s "
-                     "in the statistics.\n",
-                     r.samples, r.dt, r.t_first, r.t_last, r.waves.size(), counted, r.options.t_from);
+    s += fmt::format(
+        "Force series: {} samples every {:.4g} s, t = {:g} to {:g} s; {} whole waves, {} from t = {:g} s "
+        "in the statistics.\n",
+        r.samples, r.dt, r.t_first, r.t_last, r.waves.size(), counted, r.options.t_from);
   }
   s += "\n";
   if (!r.warnings.empty()) {
@@ -171,8 +179,10 @@ std::string run_markdown(const RunAnalysis& r) {
   }
 
   if (r.has_force) s += force_markdown(r);
-  if (r.has_wave) s += gauges_markdown(r);
-  else if (!r.levels.empty()) s += levels_markdown(r);
+  if (r.has_wave)
+    s += gauges_markdown(r);
+  else if (!r.levels.empty())
+    s += levels_markdown(r);
   if (!r.pressure_probes.empty()) s += probes_markdown(r);
   if (!r.has_force) return s;  // the rest is of the caisson force
   s += "## Overtopping\n\n";
@@ -187,9 +197,10 @@ std::string run_markdown(const RunAnalysis& r) {
   s += "## Pressure on the caisson face at the largest F1\n\n";
   if (r.largest_f1) {
     const PressureProfile& p = r.f1_profiles[*r.largest_f1];
-    s += fmt::format("Wave {}, t = {:.3f} s (F1 = {} N/m). Hydrostatic: ρg(z_swl − z), the still water.\n\n| z [m] | "
-                     "P filtered [Pa] | P raw [Pa] | hydrostatic [Pa] |\n|---|---|---|---|\n",
-                     p.wave, p.t, num(r.waves[p.wave].cv.f1->value, 1));
+    s += fmt::format(
+        "Wave {}, t = {:.3f} s (F1 = {} N/m). Hydrostatic: ρg(z_swl − z), the still water.\n\n| z [m] | "
+        "P filtered [Pa] | P raw [Pa] | hydrostatic [Pa] |\n|---|---|---|---|\n",
+        p.wave, p.t, num(r.waves[p.wave].cv.f1->value, 1));
     for (std::size_t k = r.element_z.size(); k-- > 0;) {
       const double z = r.element_z[k];
       s += fmt::format("| {:.4f} | {} | {} | {} |\n", z, num(p.p_filtered[k], 1), num(p.p_raw[k], 1),
@@ -204,11 +215,10 @@ std::string run_markdown(const RunAnalysis& r) {
     s += "## Sensitivity to the control volumes\n\nThe force of other control volumes "
          "(`[[breakwater.force.variant]]`, depth l_int, height d_int, element dy in m), cut into the same waves:\n\n";
     s += "| control volumes | waves | mean | std | max | min |\n|---|---|---|---|---|---|\n";
-    s += stats_row(fmt::format("F1, l_int = {}, d_int = {}, dy = {} (this run's)",
-                               sig(r.breakwater ? r.breakwater->l_int : kNaN),
-                               sig(r.breakwater ? r.breakwater->d_int : kNaN),
-                               sig(r.breakwater ? r.breakwater->dy : kNaN)),
-                   r.cv.f1);
+    s += stats_row(
+        fmt::format("F1, l_int = {}, d_int = {}, dy = {} (this run's)", sig(r.breakwater ? r.breakwater->l_int : kNaN),
+                    sig(r.breakwater ? r.breakwater->d_int : kNaN), sig(r.breakwater ? r.breakwater->dy : kNaN)),
+        r.cv.f1);
     for (const VariantStats& v : r.variants) s += stats_row("F1, " + v.name, v.stats.f1);
     s += stats_row("F2 (this run's)", r.cv.f2);
     for (const VariantStats& v : r.variants) s += stats_row("F2, " + v.name, v.stats.f2);
@@ -350,8 +360,10 @@ void write_force_csv(const RunAnalysis& r, const fs::path& path) {
   if (r.has_wall) cols.insert(cols.end(), {"force_wall", "force_wall_filtered"});
   CsvSeries csv(path.string(), cols);
   for (std::size_t i = 0; i < r.t.size(); ++i) {
-    if (r.has_wall) csv.row({r.t[i], r.cv_raw[i], r.cv_filtered[i], r.wall_raw[i], r.wall_filtered[i]});
-    else csv.row({r.t[i], r.cv_raw[i], r.cv_filtered[i]});
+    if (r.has_wall)
+      csv.row({r.t[i], r.cv_raw[i], r.cv_filtered[i], r.wall_raw[i], r.wall_filtered[i]});
+    else
+      csv.row({r.t[i], r.cv_raw[i], r.cv_filtered[i]});
   }
 }
 
@@ -381,8 +393,10 @@ void write_run_report(const RunAnalysis& r) {
     fs::remove(out / "waves.csv", ec);
     fs::remove(out / "force.csv", ec);
   }
-  if (!r.f1_profiles.empty()) write_profiles_csv(r, out / "pressure_F1.csv");
-  else fs::remove(out / "pressure_F1.csv", ec);
+  if (!r.f1_profiles.empty())
+    write_profiles_csv(r, out / "pressure_F1.csv");
+  else
+    fs::remove(out / "pressure_F1.csv", ec);
 }
 
 }  // namespace wavesph

@@ -97,11 +97,13 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
   const auto depth = [](const RunAnalysis& r) { return r.depth; };
   const auto height = [](const RunAnalysis& r) { return r.height; };
 
-  std::string md = fmt::format("# Sweep of {} runs\n\nForces in N/m (filtered series, waves from t = {:g} s); heights "
-                               "in m; overtopping in m²/m per wave. Each run's own report: DIR/report/summary.md.\n\n",
-                               runs.size(), runs.front().options.t_from);
-  md += "| run | d | H | T [s] | H at structure | waves | F1 mean | F1 std | F1 max | F2 mean | F2 std | F2 max | F2 "
-        "waves | overtopping |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string md = fmt::format(
+      "# Sweep of {} runs\n\nForces in N/m (filtered series, waves from t = {:g} s); heights "
+      "in m; overtopping in m²/m per wave. Each run's own report: DIR/report/summary.md.\n\n",
+      runs.size(), runs.front().options.t_from);
+  md +=
+      "| run | d | H | T [s] | H at structure | waves | F1 mean | F1 std | F1 max | F2 mean | F2 std | F2 max | F2 "
+      "waves | overtopping |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RunAnalysis* r : sorted) {
     md += fmt::format("| {} | {} | {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r->name,
                       num(r->depth, 3), num(r->height, 3), r->period, num(r->structure_height(), 4), counted_waves(*r),
@@ -111,21 +113,26 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
   md += "\n";
   for (const auto& [key, group] : groups(sorted, height, depth)) {
     md += fmt::format("## Against depth, H = {} m\n\n", num(group.front()->height, 3));
-    md += sweep_table(group, "d [m]", [](const RunAnalysis& r) { return r.depth; }, formulas) + "\n";
+    md += sweep_table(
+              group, "d [m]", [](const RunAnalysis& r) { return r.depth; }, formulas) +
+          "\n";
   }
   for (const auto& [key, group] : groups(sorted, depth, height)) {
     std::vector<const RunAnalysis*> by_height = group;
     std::stable_sort(by_height.begin(), by_height.end(),
                      [](const RunAnalysis* a, const RunAnalysis* b) { return a->height < b->height; });
     md += fmt::format("## Against wave height, d = {} m\n\n", num(group.front()->depth, 3));
-    md += sweep_table(by_height, "H [m]", [](const RunAnalysis& r) { return r.height; }, formulas) + "\n";
+    md += sweep_table(
+              by_height, "H [m]", [](const RunAnalysis& r) { return r.height; }, formulas) +
+          "\n";
   }
   if (!formulas) md += "The Goda / Goda–Takahashi forces and the PROVERBS regime are not available in this build.\n";
   write_text(out / "summary.md", md);
 
-  std::string csv = "run,dir,depth,height,period,H_structure,H_structure_method,waves,F1_mean,F1_std,F1_max,"
-                    "F1_min,F2_count,F2_mean,F2_std,F2_max,F2_min,overtopping_per_wave,goda_F,takahashi_F,"
-                    "goda_F_measured,takahashi_F_measured\n";
+  std::string csv =
+      "run,dir,depth,height,period,H_structure,H_structure_method,waves,F1_mean,F1_std,F1_max,"
+      "F1_min,F2_count,F2_mean,F2_std,F2_max,F2_min,overtopping_per_wave,goda_F,takahashi_F,"
+      "goda_F_measured,takahashi_F_measured\n";
   JsonWriter j;
   j.begin_object().field("t_from", runs.front().options.t_from).begin_array("runs");
   for (const RunAnalysis* r : sorted) {
@@ -133,10 +140,10 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
     for (double v : {r->depth, r->height, r->period, r->structure_height()}) csv += fmt::format(",{}", v);
     csv += ",";
     csv += r->structure_height_method();
-    for (double v : {static_cast<double>(counted_waves(*r)), r->cv.f1.mean, r->cv.f1.std, r->cv.f1.max,
-                     r->cv.f1.min, static_cast<double>(r->cv.f2.count), r->cv.f2.mean, r->cv.f2.std, r->cv.f2.max,
-                     r->cv.f2.min, overtopping_per_wave(*r), goda_F(*r), takahashi_F(*r), goda_F_measured(*r),
-                     takahashi_F_measured(*r)}) {
+    for (double v :
+         {static_cast<double>(counted_waves(*r)), r->cv.f1.mean, r->cv.f1.std, r->cv.f1.max, r->cv.f1.min,
+          static_cast<double>(r->cv.f2.count), r->cv.f2.mean, r->cv.f2.std, r->cv.f2.max, r->cv.f2.min,
+          overtopping_per_wave(*r), goda_F(*r), takahashi_F(*r), goda_F_measured(*r), takahashi_F_measured(*r)}) {
       csv += fmt::format(",{}", v);
     }
     csv += "\n";

@@ -13,13 +13,20 @@ namespace wavesph {
 namespace {
 std::string_view type_name(toml::node_type t) {
   switch (t) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date or time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date or time";
   }
 }
 }  // namespace
@@ -102,8 +109,7 @@ std::string TomlSection::text(std::string_view key, std::optional<std::string> f
 
 std::string TomlSection::choice(std::string_view key, std::span<const std::string_view> options,
                                 std::optional<std::string_view> fallback) {
-  const std::string v =
-      text(key, fallback ? std::optional<std::string>(std::string(*fallback)) : std::nullopt);
+  const std::string v = text(key, fallback ? std::optional<std::string>(std::string(*fallback)) : std::nullopt);
   if (std::find(options.begin(), options.end(), v) == options.end()) {
     std::string list;
     for (std::string_view o : options) list += fmt::format("{}\"{}\"", list.empty() ? "" : ", ", o);
@@ -224,8 +230,10 @@ void apply_override(toml::table& root, std::string_view assignment) {
       child = t->get(key);
     }
     if (!child->is_table()) {
-      throw InputError(fmt::format("{}: '{}' is not a table (an entry of an array of tables is named "
-                                   "like geometry.wall[0])", origin, path.substr(0, dot)));
+      throw InputError(
+          fmt::format("{}: '{}' is not a table (an entry of an array of tables is named "
+                      "like geometry.wall[0])",
+                      origin, path.substr(0, dot)));
     }
     t = child->as_table();
     start = dot + 1;

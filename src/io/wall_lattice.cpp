@@ -57,9 +57,11 @@ std::vector<WallSpec> dummy_walls_on_lattice(const std::vector<WallSpec>& walls,
     }
     for (std::size_t k = 0; k + 1 < w.points.size(); ++k) {
       if (std::hypot(w.points[k + 1][0] - w.points[k][0], w.points[k + 1][1] - w.points[k][1]) > tol) continue;
-      throw InputError(fmt::format("{}: geometry.wall '{}': its segment {} is shorter than dx/2 across, and on the "
-                                   "fluid's lattice (dummy walls, io/wall_lattice.hpp) it shrinks to nothing at dx = "
-                                   "{} m: a smaller dx, or a repulsive wall", w.where, w.name, k + 1, dx));
+      throw InputError(
+          fmt::format("{}: geometry.wall '{}': its segment {} is shorter than dx/2 across, and on the "
+                      "fluid's lattice (dummy walls, io/wall_lattice.hpp) it shrinks to nothing at dx = "
+                      "{} m: a smaller dx, or a repulsive wall",
+                      w.where, w.name, k + 1, dx));
     }
   }
   return out;

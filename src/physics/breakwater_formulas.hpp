@@ -57,8 +57,8 @@ struct BreakwaterSection {
 
 // The wave the formulas are evaluated for: linear theory at depth h (L, T) and the design height H_D.
 struct DesignWave {
-  LinearWave wave;   // at the depth h in front of the mound; wave.height is the incident height H
-  double H_D = 0;    // design wave height [m]
+  LinearWave wave;  // at the depth h in front of the mound; wave.height is the incident height H
+  double H_D = 0;   // design wave height [m]
 };
 
 // The wave of height H and period T at the section's depth h, with H_D = factor·H (factor > 0).
@@ -111,12 +111,12 @@ std::string_view berm_width_name(BermWidth b);  // "equivalent", "crest"
 
 // One cell of the map: the bands [lo, hi) of the three groups, and what the map says there.
 struct ProverbsCell {
-  double hb_lo, hb_hi;        // h_b* band [-]
-  double Hs_lo, Hs_hi;        // H_s* band [-]
-  double B_lo, B_hi;          // B* band [-]
-  Regime regime;              // the regime reported
-  std::string_view structure; // the map's structure class
-  std::string_view label;     // the map's words for the loading
+  double hb_lo, hb_hi;         // h_b* band [-]
+  double Hs_lo, Hs_hi;         // H_s* band [-]
+  double B_lo, B_hi;           // B* band [-]
+  Regime regime;               // the regime reported
+  std::string_view structure;  // the map's structure class
+  std::string_view label;      // the map's words for the loading
 };
 
 // The map's thresholds as commonly reproduced from the figure of Kortenhaus & Oumeraci (1998) (also in
@@ -160,10 +160,10 @@ struct ProverbsInput {
 
 struct ProverbsResult {
   Regime regime = Regime::kQuasiStanding;
-  std::string_view structure, label;  // from the map's cell
-  std::size_t cell = 0;               // index into kProverbsMap
+  std::string_view structure, label;            // from the map's cell
+  std::size_t cell = 0;                         // index into kProverbsMap
   double hb_star = 0, Hs_star = 0, B_star = 0;  // the groups [-]
-  double B_eq = 0;                    // the berm width used in B* [m]
+  double B_eq = 0;                              // the berm width used in B* [m]
 };
 
 ProverbsResult proverbs_regime(const ProverbsInput& in);

@@ -6,8 +6,7 @@
 
 namespace wavesph {
 
-ControlVolumeIntegrator::ControlVolumeIntegrator(const CaissonFace& face, const TaitEos& eos)
-    : face_(face), eos_(eos) {
+ControlVolumeIntegrator::ControlVolumeIntegrator(const CaissonFace& face, const TaitEos& eos) : face_(face), eos_(eos) {
   const double wet = face.z_top - face.z_bottom - face.wall_gap;
   if (!(wet > 0 && face.dy > 0 && face.l_int > 0 && face.d_int > 0)) {
     throw std::invalid_argument("caisson face: needs a crest above the berm and dy, l_int, d_int > 0");
@@ -32,7 +31,8 @@ double ControlVolumeIntegrator::evaluate(const Particles& s, std::vector<double>
     // The elements whose volume [z_e − d_int/2, z_e + d_int/2) holds z.
     const double z = s.z[i];
     const auto e_lo = std::max<std::ptrdiff_t>(0, static_cast<std::ptrdiff_t>(std::ceil((z - half - z0) / dy_)));
-    const auto e_hi = std::min<std::ptrdiff_t>(n_el - 1, static_cast<std::ptrdiff_t>(std::floor((z + half - z0) / dy_)));
+    const auto e_hi =
+        std::min<std::ptrdiff_t>(n_el - 1, static_cast<std::ptrdiff_t>(std::floor((z + half - z0) / dy_)));
     if (e_lo > e_hi) continue;
     const double p = eos_.pressure(s.rho[i]);
     for (std::ptrdiff_t e = e_lo; e <= e_hi; ++e) {

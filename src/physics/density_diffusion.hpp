@@ -120,6 +120,7 @@ class DensityDiffusion {
     if (renormalised_) psi += (grad_x_[i] + grad_x_[j]) * dx + (grad_z_[i] + grad_z_[j]) * dz;  // −(…)·r_ji
     return -coef_ * psi * f * r2 / (r2 + eta2_);  // r_ji·∇_i W_ij = −f·r2
   }
+
  private:
   double delta_;   // δ [-]
   double coef_;    // δ h c0 [m²/s]

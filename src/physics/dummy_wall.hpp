@@ -41,10 +41,10 @@ enum class Slip : bool { kFree = false, kNo = true };
 template <Slip kSlip>
 struct DummyWall {
   static constexpr std::string_view kName = kSlip == Slip::kNo ? "dummy_no_slip" : "dummy_free_slip";
-  double h = 0;       // [m]
-  double four_h2 = 0; // (2h)² [m²]
-  double eta2 = 0;    // η² [m²]
-  double g = 0;       // gravity along z [m/s²]
+  double h = 0;                // [m]
+  double four_h2 = 0;          // (2h)² [m²]
+  double eta2 = 0;             // η² [m²]
+  double g = 0;                // gravity along z [m/s²]
   LaminarViscosity viscosity;  // the no-slip wall's viscous term, with the fluid's ν0
 
   static DummyWall from(const SphParams& p) {

@@ -108,8 +108,8 @@ WavePeaks wave_peaks(std::span<const double> t, std::span<const double> f, const
                      const PeakRule& rule) {
   const std::size_t b = w.begin, e = w.end;
   if (t.size() != f.size() || e >= f.size() || b >= e) throw std::invalid_argument("wave_peaks: bad window");
-  const auto [lo, hi] = std::minmax_element(f.begin() + static_cast<std::ptrdiff_t>(b),
-                                            f.begin() + static_cast<std::ptrdiff_t>(e) + 1);
+  const auto [lo, hi] =
+      std::minmax_element(f.begin() + static_cast<std::ptrdiff_t>(b), f.begin() + static_cast<std::ptrdiff_t>(e) + 1);
   const double threshold = rule.min_prominence * (*hi - *lo), floor = *lo + rule.min_height * (*hi - *lo);
   WavePeaks out;
   if (!(*hi - *lo > 0)) return out;
@@ -141,8 +141,8 @@ WavePeaks wave_peaks(std::span<const double> t, std::span<const double> f, const
   std::optional<std::size_t> i2;
   for (std::size_t p : sig) {
     if (p <= i1 || t[p] - t[i1] < separation) continue;
-    const double dip = *std::min_element(f.begin() + static_cast<std::ptrdiff_t>(i1) + 1,
-                                          f.begin() + static_cast<std::ptrdiff_t>(p));
+    const double dip =
+        *std::min_element(f.begin() + static_cast<std::ptrdiff_t>(i1) + 1, f.begin() + static_cast<std::ptrdiff_t>(p));
     if (std::min(f[i1], f[p]) - dip < threshold) continue;
     if (!i2 || f[p] > f[*i2]) i2 = p;
   }

@@ -20,8 +20,8 @@ std::string where(const Particles& s, std::size_t i, const Clock& clock) {
 
 NumericalEvent event_at(std::string name, bool fatal, const Particles& s, std::size_t i, const Clock& clock,
                         double value, double limit) {
-  NumericalEvent e{.name = std::move(name), .fatal = fatal, .t = clock.t, .step = clock.step, .value = value,
-                   .limit = limit};
+  NumericalEvent e{
+      .name = std::move(name), .fatal = fatal, .t = clock.t, .step = clock.step, .value = value, .limit = limit};
   if (i != npos) {
     e.particle = s.id[i];
     e.x = s.x[i];
@@ -58,8 +58,8 @@ std::vector<NumericalEvent> InvariantMonitor::check(const Particles& s, const Cl
     NumericalEvent e = event_at("non_finite", true, s, i, clock, std::numeric_limits<double>::quiet_NaN(), 0);
     e.message = fmt::format(
         "{} {} is not finite: x = {}, z = {}, vx = {}, vz = {}, rho = {}. Likely cause: a time step too long for "
-        "the forces; lower numerics.cfl", s.kind[i] == Kind::kFluid ? "fluid" : "wall",
-        where(s, i, clock), s.x[i], s.z[i], s.vx[i], s.vz[i], s.rho[i]);
+        "the forces; lower numerics.cfl",
+        s.kind[i] == Kind::kFluid ? "fluid" : "wall", where(s, i, clock), s.x[i], s.z[i], s.vx[i], s.vz[i], s.rho[i]);
     throw NumericalFailure(std::move(e));
   }
   if (r.n_fluid == 0) return {};
@@ -94,7 +94,8 @@ std::vector<NumericalEvent> InvariantMonitor::check(const Particles& s, const Cl
         "creates energy; the fastest is fluid {}, {:.3g} m/s. Likely cause: a numerical instability; lower "
         "numerics.cfl",
         r.e_kin, clock.t, clock.step, limits_.energy_factor, available,
-        scale_.paddle_power > 0 ? ", plus a bound of the paddle's work since" : "", where(s, r.fastest, clock), r.v_max);
+        scale_.paddle_power > 0 ? ", plus a bound of the paddle's work since" : "", where(s, r.fastest, clock),
+        r.v_max);
     throw NumericalFailure(std::move(e));
   }
   std::vector<NumericalEvent> warnings;
@@ -105,8 +106,8 @@ std::vector<NumericalEvent> InvariantMonitor::check(const Particles& s, const Cl
     const bool low = rho0 - r.rho_min >= r.rho_max - rho0;
     const std::size_t i = low ? r.rho_min_at : r.rho_max_at;
     const double rho = low ? r.rho_min : r.rho_max;
-    NumericalEvent e = event_at("density", fatal, s, i, clock, rho / rho0 - 1,
-                                low ? -limits_.density_band : limits_.density_band);
+    NumericalEvent e =
+        event_at("density", fatal, s, i, clock, rho / rho0 - 1, low ? -limits_.density_band : limits_.density_band);
     e.message = fmt::format(
         "fluid {} has density {:.5g} kg/m³ ({:+.3g} % of ρ0 = {:g} kg/m³); {} fluid particles ({:.3g} % of the "
         "fluid) are outside ρ0 ± {:g} % (monitor.density_band){}. Likely cause: {}",
@@ -125,8 +126,12 @@ std::vector<NumericalEvent> InvariantMonitor::check(const Particles& s, const Cl
   }
   const double lost = static_cast<double>(clock.n_lost);
   if (lost > limits_.lost_fraction * n_fluid0_ && lost >= 2 * lost_reported_) {
-    NumericalEvent e{.name = "fluid_lost", .fatal = false, .t = clock.t, .step = clock.step,
-                     .value = lost / n_fluid0_, .limit = limits_.lost_fraction};
+    NumericalEvent e{.name = "fluid_lost",
+                     .fatal = false,
+                     .t = clock.t,
+                     .step = clock.step,
+                     .value = lost / n_fluid0_,
+                     .limit = limits_.lost_fraction};
     e.message = fmt::format(
         "{} fluid particles ({:.3g} % of the fluid) have left over the top of the box by t = {:.6f} s (step {}), "
         "more than {:g} % (monitor.lost_fraction): their mass is gone from the run. Likely cause: spray or "

@@ -67,10 +67,10 @@ class InvariantMonitor {
   MonitorLimits limits_;
   MonitorScale scale_;
   Diagnostics last_;
-  double n_fluid0_ = 0;         // fluid particles at t = 0
-  double energy0_ = 0;          // their kinetic energy and potential energy above the bed at t = 0 [J/m]
+  double n_fluid0_ = 0;          // fluid particles at t = 0
+  double energy0_ = 0;           // their kinetic energy and potential energy above the bed at t = 0 [J/m]
   double density_reported_ = 0;  // particles out of the band at the last density warning
-  double lost_reported_ = 0;    // particles lost at the last fluid_lost warning
+  double lost_reported_ = 0;     // particles lost at the last fluid_lost warning
 };
 
 }  // namespace wavesph

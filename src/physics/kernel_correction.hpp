@@ -110,7 +110,7 @@ class KernelCorrection {
   struct Moment {
     double xx = 0, xz = 0, zz = 0;  // A_a [-]
   };
-  std::vector<double> c_;         // c_a [-]
+  std::vector<double> c_;        // c_a [-]
   std::vector<Moment> moments_;  // A_a of the current computation (scratch)
 };
 

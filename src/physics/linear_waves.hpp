@@ -15,16 +15,16 @@ double wave_number(double omega, double depth, double g);
 double piston_height_to_stroke(double kd);
 
 struct LinearWave {
-  double height = 0;   // H [m]
-  double period = 0;   // T [s]
-  double depth = 0;    // d [m]
-  double omega = 0;    // ω = 2π/T [rad/s]
-  double k = 0;        // wave number [1/m]
-  double length = 0;   // L = 2π/k [m]
-  double celerity = 0; // C = ω/k [m/s]
+  double height = 0;          // H [m]
+  double period = 0;          // T [s]
+  double depth = 0;           // d [m]
+  double omega = 0;           // ω = 2π/T [rad/s]
+  double k = 0;               // wave number [1/m]
+  double length = 0;          // L = 2π/k [m]
+  double celerity = 0;        // C = ω/k [m/s]
   double group_velocity = 0;  // C_g [m/s]
-  double kd = 0;       // relative depth [-]
-  double stroke = 0;   // piston stroke S (full excursion) for the height H [m]
+  double kd = 0;              // relative depth [-]
+  double stroke = 0;          // piston stroke S (full excursion) for the height H [m]
 };
 
 LinearWave linear_wave(double height, double period, double depth, double g);

@@ -29,9 +29,7 @@ Piston::Piston(const PistonParams& p) : p_(p) {
 
 double Piston::ramp(double t) const { return ramp_terms(t, p_.ramp).r; }
 
-double Piston::target_position(double t) const {
-  return p_.x0 + half_stroke_ * std::sin(p_.wave.omega * t) * ramp(t);
-}
+double Piston::target_position(double t) const { return p_.x0 + half_stroke_ * std::sin(p_.wave.omega * t) * ramp(t); }
 
 double Piston::target_velocity(double t) const {
   const double w = p_.wave.omega;

@@ -37,9 +37,9 @@ namespace wavesph {
 inline constexpr double kAbsorptionQ = 1.0;
 
 struct PistonParams {
-  LinearWave wave;          // the target wave (H, T, d, k, S)
-  double x0 = 0;            // rest position of the paddle face [m]
-  double ramp = 0;          // ramp duration t_r [s]
+  LinearWave wave;  // the target wave (H, T, d, k, S)
+  double x0 = 0;    // rest position of the paddle face [m]
+  double ramp = 0;  // ramp duration t_r [s]
   bool absorption = true;
   double gauge_offset = 0;  // η_SPH measured at X(t) + gauge_offset [m]
   double drift_time = 0;    // τ of the restoring term [s]

@@ -23,8 +23,8 @@ namespace wavesph {
 // Valid between steps: every particle is within half the cell skin of its list position, so the 3×3
 // cells around the point's cell hold every particle within 2h of it.
 template <class Kernel>
-double point_pressure(const Particles& s, const CellIndex& cells, const Kernel& kernel, const TaitEos& eos,
-                      double x, double z) {
+double point_pressure(const Particles& s, const CellIndex& cells, const Kernel& kernel, const TaitEos& eos, double x,
+                      double z) {
   const CellGrid& g = cells.grid();
   const double two_h = 2.0 * kernel.h(), four_h2 = two_h * two_h;
   const int cx = static_cast<int>(std::floor((x - g.x_lo) / g.cell));

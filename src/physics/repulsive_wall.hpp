@@ -53,11 +53,11 @@ inline double pressure_depth_factor(double eps_z, double on, double p_a, double 
 // and its pair term. A wall of another kind is a type with the same `from` and `add_pair`.
 struct RepulsiveWall {
   static constexpr std::string_view kName = "repulsive";
-  double two_h = 0;        // 2h [m]
-  double a_over_c2 = 0;    // A/c_a² = 0.01/(β² h) [1/m]
-  double inv_c0 = 0;       // 1/c0 [s/m]
-  double inv_2gd = 0;      // 1/(2 g d) [s²/m²]
-  double inv_rho_g_d = 0;  // 1/(ρ0 g d) [1/Pa]
+  double two_h = 0;            // 2h [m]
+  double a_over_c2 = 0;        // A/c_a² = 0.01/(β² h) [1/m]
+  double inv_c0 = 0;           // 1/c0 [s/m]
+  double inv_2gd = 0;          // 1/(2 g d) [s²/m²]
+  double inv_rho_g_d = 0;      // 1/(ρ0 g d) [1/Pa]
   LaminarViscosity viscosity;  // fluid–wall viscosity ν_wall (DESIGN.md §2, "An optional wall viscosity")
   // The singularity of R at ψ → 0 is cut at q = kQMin; a fluid particle never comes that close in a
   // healthy run (the force there is already 30 times its value at q = 1/2).
@@ -76,8 +76,7 @@ struct RepulsiveWall {
   }
 
   // Magnitude of f along n [m/s²] for normal distance psi > 0 and tangential offset xi.
-  double magnitude(double psi, double xi, double db, double c_a, double eps_z, double u_perp,
-                   double vk2) const {
+  double magnitude(double psi, double xi, double db, double c_a, double eps_z, double u_perp, double vk2) const {
     const double q = psi / two_h;
     const double abs_xi = std::abs(xi);
     if (q >= 1.0 || abs_xi >= db) return 0.0;

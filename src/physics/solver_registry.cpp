@@ -38,9 +38,11 @@ std::unique_ptr<Stepper> solver(Parts& a) {
 template <class Kernel, class Viscosity>
 std::unique_ptr<Stepper> with_flags(Parts& a) {
   if (a.prm.xsph) {
-    return a.prm.kernel_correction ? solver<Kernel, Viscosity, true, true>(a) : solver<Kernel, Viscosity, true, false>(a);
+    return a.prm.kernel_correction ? solver<Kernel, Viscosity, true, true>(a)
+                                   : solver<Kernel, Viscosity, true, false>(a);
   }
-  return a.prm.kernel_correction ? solver<Kernel, Viscosity, false, true>(a) : solver<Kernel, Viscosity, false, false>(a);
+  return a.prm.kernel_correction ? solver<Kernel, Viscosity, false, true>(a)
+                                 : solver<Kernel, Viscosity, false, false>(a);
 }
 
 }  // namespace

@@ -26,35 +26,35 @@ struct ShepardParams {
 
 struct SphParams {
   // Resolution.
-  double dx = 0;            // particle spacing (dx = dz) [m]
-  double h = 0;             // smoothing length [m]
+  double dx = 0;  // particle spacing (dx = dz) [m]
+  double h = 0;   // smoothing length [m]
   // Fluid.
-  double rho0 = 1000;       // reference density [kg/m^3]
-  double c0 = 0;            // reference sound speed [m/s]
-  double sound_coef = 16;   // c_s in c0 = c_s √(g d) [-]
-  double g = -9.81;         // gravity along z [m/s^2]
-  double depth = 0;         // still-water depth d (d_max) [m]
-  double z_swl = 0;         // still-water level [m]
+  double rho0 = 1000;      // reference density [kg/m^3]
+  double c0 = 0;           // reference sound speed [m/s]
+  double sound_coef = 16;  // c_s in c0 = c_s √(g d) [-]
+  double g = -9.81;        // gravity along z [m/s^2]
+  double depth = 0;        // still-water depth d (d_max) [m]
+  double z_swl = 0;        // still-water level [m]
   // Viscosity.
   std::string kernel = "quadratic";
   std::string viscosity = "laminar_sps";
-  double alpha = 0.01;      // artificial viscosity α [-]
-  double nu0 = 1e-6;        // laminar kinematic viscosity [m^2/s]
-  double sps_cs = 0.12;     // [-]
-  double sps_ci = 0.0066;   // [-]
+  double alpha = 0.01;     // artificial viscosity α [-]
+  double nu0 = 1e-6;       // laminar kinematic viscosity [m^2/s]
+  double sps_cs = 0.12;    // [-]
+  double sps_ci = 0.0066;  // [-]
   // Walls.
-  double wall_nu = 1e-5;    // wall viscosity ν_wall [m^2/s]; 0 = off
+  double wall_nu = 1e-5;  // wall viscosity ν_wall [m^2/s]; 0 = off
   // Time integration.
   Integrator integrator = Integrator::kPredictorCorrector;
-  double cfl = 0.2;         // [-]
-  int verlet_reset = 50;    // Verlet: a forward step every this many steps
+  double cfl = 0.2;       // [-]
+  int verlet_reset = 50;  // Verlet: a forward step every this many steps
   // Options.
   bool xsph = false;
-  double xsph_eps = 0.5;    // [-]
+  double xsph_eps = 0.5;           // [-]
   bool kernel_correction = false;  // kernel gradient correction of the pressure term (kernel_correction.hpp)
   double kernel_correction_x_min = -std::numeric_limits<double>::infinity();  // corrected only for x ≥ this [m]
   ShepardParams shepard;
-  double density_diffusion = 0;  // δ of the density diffusion term (density_diffusion.hpp) [-]; 0 = off
+  double density_diffusion = 0;                 // δ of the density diffusion term (density_diffusion.hpp) [-]; 0 = off
   bool density_diffusion_renormalised = false;  // its "antuono" form (renormalised gradients)
 
   double eta2() const { return 0.01 * h * h; }

@@ -13,8 +13,8 @@ struct SpsStress {
 };
 
 // g_ij = ∂v_i/∂x_j [1/s]; rho [kg/m^3].
-inline SpsStress sps_stress(double gxx, double gxz, double gzx, double gzz, double rho, double cs,
-                            double ci, double delta) {
+inline SpsStress sps_stress(double gxx, double gxz, double gzx, double gzz, double rho, double cs, double ci,
+                            double delta) {
   const double sxx = gxx, szz = gzz, sxz = 0.5 * (gxz + gzx);
   const double s2 = 2.0 * (sxx * sxx + szz * szz + 2.0 * sxz * sxz);  // |S|²
   const double s_norm = std::sqrt(s2);

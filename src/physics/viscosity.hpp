@@ -102,9 +102,9 @@ struct LaminarViscosity {
 struct LaminarSpsViscosity : LaminarViscosity {
   static constexpr std::string_view kName = "laminar_sps";
   static constexpr bool kNeedsSps = true;
-  double cs = 0.12;     // Smagorinsky constant C_s [-]
-  double ci = 0.0066;   // C_I [-]
-  double delta = 0;     // filter width Δ = √(dx² + dz²)/2 [m]
+  double cs = 0.12;    // Smagorinsky constant C_s [-]
+  double ci = 0.0066;  // C_I [-]
+  double delta = 0;    // filter width Δ = √(dx² + dz²)/2 [m]
 
   static LaminarSpsViscosity from(const SphParams& p) {
     LaminarSpsViscosity v;
@@ -178,6 +178,8 @@ concept HasPressureTerm = requires(const V v, const FluidSelf& a, const FluidPai
 };
 template <class V>
 concept HasPairTerm = requires(const V v, const FluidSelf& a, const typename V::Own& own, const FluidPair& q,
-                               const Particles& s, PairTargets<typename V::Sums>& t) { v.add_pair(a, own, q, s, t); };
+                               const Particles& s, PairTargets<typename V::Sums>& t) {
+  v.add_pair(a, own, q, s, t);
+};
 
 }  // namespace wavesph

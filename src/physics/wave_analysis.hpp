@@ -25,13 +25,12 @@ std::vector<Wave> zero_upcrossing_waves(std::span<const double> t, std::span<con
 // harmonic carries A²/2.
 struct Harmonic {
   double amplitude = 0, phase = 0, mean = 0;
-  double variance = 0;     // [m²]
+  double variance = 0;  // [m²]
   std::size_t samples = 0;
   // Z = A e^{−iφ}, so that η ≈ c + Re[Z e^{iωt}] (the input of separate_incident_reflected).
   std::complex<double> complex_amplitude() const { return std::polar(amplitude, -phase); }
 };
-Harmonic fit_harmonic(std::span<const double> t, std::span<const double> eta, double omega, double t_from,
-                      double t_to);
+Harmonic fit_harmonic(std::span<const double> t, std::span<const double> eta, double omega, double t_from, double t_to);
 
 // Incident and reflected regular waves from the first harmonic at several gauges on a level bed: with the
 // complex amplitude Z_g = A_g e^{−iφ_g} at x_g (η_g ≈ Re[Z_g e^{iωt}], fit_harmonic), the model

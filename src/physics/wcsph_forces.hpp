@@ -45,9 +45,9 @@ namespace wavesph {
 
 struct ForceResult {
   double dt = std::numeric_limits<double>::infinity();  // proposed time step [s]
-  std::int64_t leaked = -1;  // index of a fluid particle found behind a wall, or -1
-  double pre_seconds = 0;    // wall-clock time of the passes before the pair loop [s]
-  double pair_seconds = 0;   // wall-clock time of the pair loop [s]
+  std::int64_t leaked = -1;                             // index of a fluid particle found behind a wall, or -1
+  double pre_seconds = 0;                               // wall-clock time of the passes before the pair loop [s]
+  double pair_seconds = 0;                              // wall-clock time of the pair loop [s]
 };
 
 template <class Kernel, class Viscosity, bool kXsph, bool kKgc = false, class Wall = Walls>
@@ -99,7 +99,8 @@ class WcsphForces {
     for (std::ptrdiff_t i = 0; i < n; ++i) sums_[i] = ParticleSums{};
     // Each fluid pair once, from the particle of lower index, into the sums of both (the same bits for any
     // number of threads).
-    for_each_fluid_particle_by_strips(s, cells, [&](std::uint32_t i) { add_particle<kDiffusion>(s, cells, i, four_h2); });
+    for_each_fluid_particle_by_strips(s, cells,
+                                      [&](std::uint32_t i) { add_particle<kDiffusion>(s, cells, i, four_h2); });
     double dt_f = std::numeric_limits<double>::infinity();
     double dt_cv = std::numeric_limits<double>::infinity();
     std::int64_t leaked = std::numeric_limits<std::int64_t>::max();
@@ -227,7 +228,7 @@ class WcsphForces {
   // c_a of the current evaluation, filled at its start (scratch: it holds no state).
   struct NoCorrection {};
   [[no_unique_address]] mutable std::conditional_t<kKgc, KernelCorrection, NoCorrection> correction_;
-  mutable DensityDiffusion diffusion_;  // δ and ρ'_a of the current evaluation (scratch)
+  mutable DensityDiffusion diffusion_;      // δ and ρ'_a of the current evaluation (scratch)
   mutable std::vector<ParticleSums> sums_;  // of the current evaluation, per particle (scratch)
 };
 

@@ -40,8 +40,7 @@ class WcsphSolver final : public Stepper {
               std::optional<Piston> piston)
       : s_(std::move(particles)), prm_(prm), forces_(prm, visc), grid_(grid), piston_(std::move(piston)) {
     verlet_ = prm.integrator == Integrator::kVerlet;
-    forces_.track_caisson(std::find(s_.kind.begin(), s_.kind.end(), Kind::kCaisson) !=
-                          s_.kind.end());
+    forces_.track_caisson(std::find(s_.kind.begin(), s_.kind.end(), Kind::kCaisson) != s_.kind.end());
     forces_.wall_types(wall_types_present(s_));
     // So that surface_level can be asked before the first step; refuses an escaped particle. What it
     // removes is counted at the first step. A store restored from a checkpoint keeps its list positions
@@ -57,10 +56,9 @@ class WcsphSolver final : public Stepper {
   std::string describe() const override {
     return fmt::format("{} / {} / {}{}{}{}{}", Kernel::kName, Viscosity::kName, name(prm_.integrator),
                        kXsph ? " / xsph" : "", kKgc ? " / " : "", kKgc ? KernelCorrection::kName : "",
-                       forces_.diffusion().on()
-                           ? fmt::format(" / {} {:g} ({})", DensityDiffusion::kName, forces_.diffusion().delta(),
-                                         forces_.diffusion().form())
-                           : "");
+                       forces_.diffusion().on() ? fmt::format(" / {} {:g} ({})", DensityDiffusion::kName,
+                                                              forces_.diffusion().delta(), forces_.diffusion().form())
+                                                : "");
   }
   const CellIndex& cells() const { return cells_; }
   // Valid between steps too: every particle is within half the skin of its list position, so the 3×3
@@ -119,8 +117,8 @@ class WcsphSolver final : public Stepper {
     ++clock.step;
     keep_lists(clock, disp);
     // The rest of the step: the integrator, the wavemaker, the checks.
-    times.integration += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() -
-                         (times.passes() - passes_before);
+    times.integration +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - (times.passes() - passes_before);
   }
 
  private:
@@ -168,15 +166,18 @@ class WcsphSolver final : public Stepper {
     times.lists += r.list_seconds;
     ++times.sorts;
     if (r.escaped >= 0) {
-      NumericalEvent e{.name = "escaped", .t = clock.t, .step = clock.step, .particle = r.escaped_id,
-                       .x = r.escaped_x, .z = r.escaped_z};
+      NumericalEvent e{.name = "escaped",
+                       .t = clock.t,
+                       .step = clock.step,
+                       .particle = r.escaped_id,
+                       .x = r.escaped_x,
+                       .z = r.escaped_z};
       e.message = fmt::format(
           "fluid particle {} escaped the domain at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}): it went through "
           "a wall or the box [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] m. Likely cause: a wall too thin or too soft for the "
           "particle's speed; lower numerics.cfl, raise fluid.sound_speed_coefficient, or give the wall more "
           "layers (geometry.wall layers)",
-          r.escaped_id, r.escaped_x, r.escaped_z, clock.t, clock.step, grid_.x_lo, grid_.x_hi, grid_.z_lo,
-          grid_.z_hi);
+          r.escaped_id, r.escaped_x, r.escaped_z, clock.t, clock.step, grid_.x_lo, grid_.x_hi, grid_.z_lo, grid_.z_hi);
       throw NumericalFailure(std::move(e));
     }
     clock.n_lost += r.n_lost;
@@ -190,8 +191,8 @@ class WcsphSolver final : public Stepper {
     times.pairs += r.pair_seconds;
     if (r.leaked >= 0) {
       const std::size_t i = static_cast<std::size_t>(r.leaked);
-      NumericalEvent e{.name = "through_wall", .t = clock.t, .step = clock.step, .particle = s_.id[i], .x = s_.x[i],
-                       .z = s_.z[i]};
+      NumericalEvent e{
+          .name = "through_wall", .t = clock.t, .step = clock.step, .particle = s_.id[i], .x = s_.x[i], .z = s_.z[i]};
       e.message = fmt::format(
           "fluid particle {} went through a wall at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}). Likely cause: "
           "the wall's repulsion (or its dummy particles' pressure) too weak for the impact; lower numerics.cfl or "
@@ -201,9 +202,10 @@ class WcsphSolver final : public Stepper {
     }
     if (!std::isfinite(r.dt) || r.dt <= 0) {
       NumericalEvent e{.name = "time_step", .t = clock.t, .step = clock.step, .value = r.dt};
-      e.message = fmt::format("the forces propose a time step of {} s at t = {:.6f} s (step {}): a value is not "
-                              "finite; the invariant monitor's last message (log.txt) says which", r.dt, clock.t,
-                              clock.step);
+      e.message = fmt::format(
+          "the forces propose a time step of {} s at t = {:.6f} s (step {}): a value is not "
+          "finite; the invariant monitor's last message (log.txt) says which",
+          r.dt, clock.t, clock.step);
       throw NumericalFailure(std::move(e));
     }
     return r;

@@ -32,16 +32,15 @@ class DiagnosticsProbe final : public SeriesProbe {
  public:
   DiagnosticsProbe(const fs::path& dir, bool resume)
       : SeriesProbe(dir / "diagnostics.csv",
-                    {"t", "step", "dt", "n_fluid", "n_wall", "mass", "e_kin", "e_pot", "rho_min", "rho_max",
-                     "n_lost", "x_max", "z_max", "v_max", "n_overtopped", "overtopping"},
+                    {"t", "step", "dt", "n_fluid", "n_wall", "mass", "e_kin", "e_pot", "rho_min", "rho_max", "n_lost",
+                     "x_max", "z_max", "v_max", "n_overtopped", "overtopping"},
                     resume) {}
   void sample(const ProbeInput& in) override {
     const Clock& k = in.clock;
     const Diagnostics& d = in.diagnostics;
-    series_.row({k.t, static_cast<double>(k.step), k.dt, static_cast<double>(d.n_fluid),
-                 static_cast<double>(d.n_wall), d.mass, d.e_kin, d.e_pot, d.rho_min, d.rho_max,
-                 static_cast<double>(k.n_lost), d.x_max, d.z_max, d.v_max, static_cast<double>(k.n_overtopped),
-                 k.overtopped_volume});
+    series_.row({k.t, static_cast<double>(k.step), k.dt, static_cast<double>(d.n_fluid), static_cast<double>(d.n_wall),
+                 d.mass, d.e_kin, d.e_pot, d.rho_min, d.rho_max, static_cast<double>(k.n_lost), d.x_max, d.z_max,
+                 d.v_max, static_cast<double>(k.n_overtopped), k.overtopped_volume});
   }
 };
 
@@ -139,7 +138,7 @@ class CaissonProbe final : public Probe {
   ControlVolumeIntegrator integrator_;
   CsvSeries force_, pressure_;
   fs::path snapshots_;
-  double max_force_ = 0;  // largest force_cv so far [N/m]
+  double max_force_ = 0;                // largest force_cv so far [N/m]
   std::vector<double> elements_, row_;  // P_e of the face's elements; a row (scratch)
 };
 
@@ -148,7 +147,8 @@ class CaissonVariantsProbe final : public SeriesProbe {
  public:
   CaissonVariantsProbe(const fs::path& dir, const Scene& scene, bool resume)
       : SeriesProbe(dir / "caisson_force_variants.csv", columns(scene), resume) {
-    for (const CaissonFace& f : scene.caisson_variants) variants_.emplace_back(f, TaitEos(scene.sph.rho0, scene.sph.c0));
+    for (const CaissonFace& f : scene.caisson_variants)
+      variants_.emplace_back(f, TaitEos(scene.sph.rho0, scene.sph.c0));
   }
   void sample(const ProbeInput& in) override {
     row_.assign(1, in.clock.t);
@@ -159,7 +159,8 @@ class CaissonVariantsProbe final : public SeriesProbe {
  private:
   static std::vector<std::string> columns(const Scene& scene) {
     std::vector<std::string> cols{"t"};
-    for (const CaissonFace& f : scene.caisson_variants) cols.push_back(fmt::format("l{:.5f}_d{:.5f}_dy{:.5f}", f.l_int, f.d_int, f.dy));
+    for (const CaissonFace& f : scene.caisson_variants)
+      cols.push_back(fmt::format("l{:.5f}_d{:.5f}_dy{:.5f}", f.l_int, f.d_int, f.dy));
     return cols;
   }
   std::vector<ControlVolumeIntegrator> variants_;

@@ -33,9 +33,9 @@ std::string Progress::update(double t, std::uint64_t step, bool force) {
   const double rate = wall > 0 ? static_cast<double>(step - step_start_) / wall : 0;
   const double sim_rate = wall > 0 ? (t - t_start_) / wall : 0;
   const double eta = sim_rate > 0 ? (t_end_ - t) / sim_rate : NAN;
-  const std::string line = fmt::format("t = {:.4f} / {:g} s ({:4.1f} %)  step {}  {:.0f} steps/s  elapsed {}  ETA {}",
-                                       t, t_end_, 100.0 * t / t_end_, step, rate, format_duration(wall),
-                                       format_duration(eta));
+  const std::string line =
+      fmt::format("t = {:.4f} / {:g} s ({:4.1f} %)  step {}  {:.0f} steps/s  elapsed {}  ETA {}", t, t_end_,
+                  100.0 * t / t_end_, step, rate, format_duration(wall), format_duration(eta));
   if (out_) {
     if (tty_) {
       std::fprintf(out_, "\r%s\033[K", line.c_str());

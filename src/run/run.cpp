@@ -31,14 +31,16 @@ int resolve_threads(int requested) {
   // refuses a slip such as --threads 100000, whose thread stacks exhaust the process before it starts.
   const int limit = 4 * omp_get_num_procs();
   if (requested < 0 || requested > limit) {
-    throw InputError(fmt::format("--threads: {} is not in [1, {}] (4 × the {} processors)", requested, limit,
-                                 omp_get_num_procs()));
+    throw InputError(
+        fmt::format("--threads: {} is not in [1, {}] (4 × the {} processors)", requested, limit, omp_get_num_procs()));
   }
   if (requested > 0) omp_set_num_threads(requested);
   const int n = omp_get_max_threads();
   if (n > limit) {
-    throw InputError(fmt::format("OMP_NUM_THREADS: {} threads is more than {} (4 × the {} processors); give "
-                                 "--threads N", n, limit, omp_get_num_procs()));
+    throw InputError(
+        fmt::format("OMP_NUM_THREADS: {} threads is more than {} (4 × the {} processors); give "
+                    "--threads N",
+                    n, limit, omp_get_num_procs()));
   }
   return n;
 }
@@ -50,8 +52,10 @@ namespace {
 void prepare_directory(const fs::path& dir, bool overwrite) {
   std::error_code ec;
   if (fs::exists(dir / "case.toml") && !overwrite) {
-    throw InputError(fmt::format("{} holds an earlier run (case.toml); choose another -o DIR or pass "
-                                 "--overwrite", dir.string()));
+    throw InputError(
+        fmt::format("{} holds an earlier run (case.toml); choose another -o DIR or pass "
+                    "--overwrite",
+                    dir.string()));
   }
   if (overwrite) {
     fs::remove_all(dir / "series", ec);
@@ -74,26 +78,28 @@ void log_header(RunLog& log, const Case& c, const Scene& scene, const Stepper& s
                        scene.n_fluid, scene.n_wall, scene.sph.dx, scene.sph.h, scene.sph.c0, scene.sph.depth,
                        stepper.describe()));
   if (scene.lattice_shift > 0) {
-    log.line(fmt::format("dummy walls: horizontal and vertical segments moved onto the fluid's lattice, by up to "
-                         "{:.3g} mm", 1e3 * scene.lattice_shift));
+    log.line(
+        fmt::format("dummy walls: horizontal and vertical segments moved onto the fluid's lattice, by up to "
+                    "{:.3g} mm",
+                    1e3 * scene.lattice_shift));
   }
   log.line(fmt::format("running to t = {:g} s into {}", t_end, dir.string()));
   if (scene.piston) {
     const PistonParams& pp = *scene.piston;
-    log.line(fmt::format("piston at x = {:g} m: H = {:g} m, T = {:g} s, d = {:.4g} m → L = {:.4g} m, kd = {:.4g}, "
-                         "stroke S = {:.4g} m, ramp {:g} s, absorption {}", pp.x0, pp.wave.height, pp.wave.period,
-                         pp.wave.depth, pp.wave.length, pp.wave.kd, pp.wave.stroke, pp.ramp,
-                         pp.absorption ? fmt::format("on (η at {:.4g} m in front, drift time {:g} s)",
-                                                     pp.gauge_offset, pp.drift_time)
-                                       : std::string("off")));
+    log.line(fmt::format(
+        "piston at x = {:g} m: H = {:g} m, T = {:g} s, d = {:.4g} m → L = {:.4g} m, kd = {:.4g}, "
+        "stroke S = {:.4g} m, ramp {:g} s, absorption {}",
+        pp.x0, pp.wave.height, pp.wave.period, pp.wave.depth, pp.wave.length, pp.wave.kd, pp.wave.stroke, pp.ramp,
+        pp.absorption ? fmt::format("on (η at {:.4g} m in front, drift time {:g} s)", pp.gauge_offset, pp.drift_time)
+                      : std::string("off")));
   }
 }
 
 // The time loop of a new or resumed run, from `clock` to t_end (or the step limit, or a signal); the
 // last checkpoint is written before the final samples (so that a resumed run drops them and continues
 // as if it had not stopped).
-RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, RunLog& log, RunSummary sum,
-                 double t_end, const fs::path& dir) {
+RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, RunLog& log, RunSummary sum, double t_end,
+                 const fs::path& dir) {
   Clock& clock = sum.clock;
   const std::uint64_t first_step = clock.step;
   const auto t0 = std::chrono::steady_clock::now();
@@ -142,9 +148,10 @@ RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, RunLog&
     log.line(fmt::format("stopped by signal {} at t = {:.6g} s (step {}): continue with `wavesph resume {}`",
                          sum.stop_signal, clock.t, clock.step, dir.string()));
   }
-  log.line(fmt::format("done: t = {:.6g} s, {} steps in {:.2f} s ({:.3g} particle-steps/s, {} threads), "
-                       "{} particles lost over the top", clock.t, steps, sum.wall_seconds,
-                       sum.particle_steps_per_second, sum.threads, clock.n_lost));
+  log.line(
+      fmt::format("done: t = {:.6g} s, {} steps in {:.2f} s ({:.3g} particle-steps/s, {} threads), "
+                  "{} particles lost over the top",
+                  clock.t, steps, sum.wall_seconds, sum.particle_steps_per_second, sum.threads, clock.n_lost));
   if (scene.caisson) {
     log.line(fmt::format("overtopping: {} particles, {:.6g} m³ per metre of breakwater", clock.n_overtopped,
                          clock.overtopped_volume));
@@ -213,18 +220,20 @@ RunSummary resume_run(const RunOptions& opt) {
     if (opt.console) std::fprintf(opt.console, "wavesph: warning: %s\n", w.c_str());
   });
   if (physics_of(parse_case(ck.case_text(), ck.path())) != physics_of(c)) {
-    throw InputError(fmt::format("{}: the case is no longer the one of checkpoint {} (only time.end and "
-                                 "[checkpoint] may change between a run and its resumption)",
-                                 (dir / "case.toml").string(), ck.path()));
+    throw InputError(
+        fmt::format("{}: the case is no longer the one of checkpoint {} (only time.end and "
+                    "[checkpoint] may change between a run and its resumption)",
+                    (dir / "case.toml").string(), ck.path()));
   }
   const double t_end = opt.end_time.value_or(c.t_end);
   {
     Clock at;
     ck.restore([&](StateVisitor& v) { at.visit_state(v); });
     if (t_end < at.t - end_time_tolerance(t_end)) {
-      throw InputError(fmt::format("{} = {:g} s is before the time of the checkpoint {} (t = {:.6g} s): a run "
-                                   "cannot go back; resume to a later time", opt.end_time ? "--end-time" : "time.end",
-                                   t_end, ck.path(), at.t));
+      throw InputError(
+          fmt::format("{} = {:g} s is before the time of the checkpoint {} (t = {:.6g} s): a run "
+                      "cannot go back; resume to a later time",
+                      opt.end_time ? "--end-time" : "time.end", t_end, ck.path(), at.t));
     }
   }
   Scene scene = build_scene(c);

@@ -20,12 +20,12 @@
 namespace wavesph {
 
 struct RunOptions {
-  std::string out_dir;                 // run directory
-  int threads = 0;                     // 0 = OpenMP's default (OMP_NUM_THREADS or the cores)
-  std::optional<double> end_time;      // run to this time instead of time.end [s]
+  std::string out_dir;                     // run directory
+  int threads = 0;                         // 0 = OpenMP's default (OMP_NUM_THREADS or the cores)
+  std::optional<double> end_time;          // run to this time instead of time.end [s]
   std::optional<std::uint64_t> max_steps;  // stop after this many steps (a resumed run: more steps)
-  bool overwrite = false;              // allow a directory that holds an earlier run
-  std::FILE* console = stderr;         // progress and messages; nullptr = silent
+  bool overwrite = false;                  // allow a directory that holds an earlier run
+  std::FILE* console = stderr;             // progress and messages; nullptr = silent
 };
 
 struct RunSummary {

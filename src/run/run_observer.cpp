@@ -17,8 +17,11 @@ namespace {
 // thrust of a water column d + H high, ρ0 g (d + H)², times twice its largest target speed πS/T (the
 // absorption adds to the target motion).
 MonitorScale monitor_scale(const Case& c, const Scene& scene) {
-  MonitorScale m{.rho0 = scene.sph.rho0, .c0 = scene.sph.c0, .dt_rest = scene.sph.rest_step(),
-                 .gravity = c.gravity, .z_bed = c.z_bed()};
+  MonitorScale m{.rho0 = scene.sph.rho0,
+                 .c0 = scene.sph.c0,
+                 .dt_rest = scene.sph.rest_step(),
+                 .gravity = c.gravity,
+                 .z_bed = c.z_bed()};
   if (scene.piston) {
     const LinearWave& w = scene.piston->wave;
     const double column = w.depth + w.height;
@@ -31,12 +34,17 @@ MonitorScale monitor_scale(const Case& c, const Scene& scene) {
 
 RunObserver::RunObserver(const Case& c, const Scene& scene, Stepper& stepper, const fs::path& dir, RunLog& log,
                          std::FILE* console, double t_end, std::optional<std::uint64_t> max_steps, bool resume)
-    : c_(c), case_text_(resolved_toml(c)), stepper_(stepper), dir_(dir), log_(log),
+    : c_(c),
+      case_text_(resolved_toml(c)),
+      stepper_(stepper),
+      dir_(dir),
+      log_(log),
       events_((dir / "series" / "events.csv").string(),
               {"t", "step", "event", "severity", "particle", "x", "z", "value", "limit", "message"}, resume),
       monitor_(c.monitor, monitor_scale(c, scene), stepper.particles()),
       probes_(make_probes(c, scene, stepper, dir, resume)),
-      xdmf_((dir / "snapshots" / "particles.xdmf").string()), progress_(t_end, console),
+      xdmf_((dir / "snapshots" / "particles.xdmf").string()),
+      progress_(t_end, console),
       log_progress_(t_end, nullptr, 10.0),
       max_steps_(max_steps) {
   series_.interval = c.series_interval;
@@ -55,7 +63,8 @@ void RunObserver::after_step(const Clock& clock) {
   output(clock, false);
   const double wall = c_.checkpoint.wall_interval;
   if (checkpoints_.due(clock.t) ||
-      (wall > 0 && std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_wall_).count() >= wall)) {
+      (wall > 0 &&
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_wall_).count() >= wall)) {
     checkpoint(clock);
   }
   progress_.update(clock.t, clock.step);
@@ -116,13 +125,14 @@ void RunObserver::checkpoint(const Clock& clock) {
     series_bytes_[i] = series_files_[i]->size();
   }
   Clock state = clock;
-  last_checkpoint_ = write_checkpoint(dir_.string(), clock.step, stepper_.particles(), case_text_,
-                                      [&](StateVisitor& v) {
-                                        state.visit_state(v);
-                                        stepper_.visit_state(v);
-                                        visit_state(v);
-                                      },
-                                      c_.checkpoint.keep);
+  last_checkpoint_ = write_checkpoint(
+      dir_.string(), clock.step, stepper_.particles(), case_text_,
+      [&](StateVisitor& v) {
+        state.visit_state(v);
+        stepper_.visit_state(v);
+        visit_state(v);
+      },
+      c_.checkpoint.keep);
   last_checkpoint_step_ = clock.step;
   last_checkpoint_wall_ = std::chrono::steady_clock::now();
   std::error_code ec;

@@ -83,8 +83,8 @@ class RunObserver final : public StepObserver {
   std::uint64_t last_series_step_ = ~0ull, last_snapshot_step_ = ~0ull;
   std::uint64_t snapshot_count_ = 0;
   std::vector<double> snapshot_time_, snapshot_particles_;  // of the snapshots in the index [s], [-]
-  std::vector<CsvSeries*> series_files_;                     // every series written
-  std::vector<std::uint64_t> series_bytes_;                  // their lengths at the last checkpoint [B]
+  std::vector<CsvSeries*> series_files_;                    // every series written
+  std::vector<std::uint64_t> series_bytes_;                 // their lengths at the last checkpoint [B]
   std::uint64_t last_checkpoint_step_ = 0;
   std::chrono::steady_clock::time_point last_checkpoint_wall_;
   bool stop_file_ = false;

@@ -32,8 +32,8 @@ double overtopping_of(int k) { return 1e-4 * (1 + k % 2); }
 double force(double t, double scale) {
   double f = kBase;
   for (int k = 0; k * kT < kEnd + kT; ++k) {
-    f += scale * (f1_amplitude(k) * gaussian(t, k * kT + 0.30, 0.05) +
-                  f2_amplitude(k) * gaussian(t, k * kT + 0.75, 0.12));
+    f += scale *
+         (f1_amplitude(k) * gaussian(t, k * kT + 0.30, 0.05) + f2_amplitude(k) * gaussian(t, k * kT + 0.75, 0.12));
   }
   return f;
 }

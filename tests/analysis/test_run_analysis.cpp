@@ -161,9 +161,8 @@ TEST(AnalyzeRun, SeparationRefusedWithoutARegularIncidentAndReflectedWave) {
   ASSERT_TRUE(more.structure_gauge);
   EXPECT_DOUBLE_EQ(more.structure_height(), more.gauges[*more.structure_gauge].mean);
   // Noise of 2 cm over a wave of 1 cm: the first harmonic holds 11 % of the variance.
-  const RunAnalysis noisy = with_gauges("noisy", [&](double t, double x) {
-    return 0.01 * std::cos(w * t - k * x) + noise(rng);
-  });
+  const RunAnalysis noisy =
+      with_gauges("noisy", [&](double t, double x) { return 0.01 * std::cos(w * t - k * x) + noise(rng); });
   EXPECT_FALSE(noisy.incident);
   const std::size_t at = noisy.separation_note.find("the first harmonic carries only ");
   ASSERT_NE(at, std::string::npos) << noisy.separation_note;
@@ -174,9 +173,8 @@ TEST(AnalyzeRun, SeparationRefusedWithoutARegularIncidentAndReflectedWave) {
             std::string::npos);
   EXPECT_NE(slurp(noisy.dir + "/report/summary.json").find("\"separated\": false"), std::string::npos);
   // A train whose height grows over the window (a ramp still going on): the two halves differ.
-  const RunAnalysis ramp = with_gauges("ramping", [&](double t, double x) {
-    return 0.05 * std::min(1.0, t / kEnd) * std::cos(w * t - k * x);
-  });
+  const RunAnalysis ramp = with_gauges(
+      "ramping", [&](double t, double x) { return 0.05 * std::min(1.0, t / kEnd) * std::cos(w * t - k * x); });
   EXPECT_FALSE(ramp.incident);
   EXPECT_NE(ramp.separation_note.find("the incident height is not steady"), std::string::npos) << ramp.separation_note;
   // No gauge series at all.
@@ -232,7 +230,8 @@ TEST(AnalyzeRun, GaugesAndPressureProbesOfARunWithoutACaisson) {
   EXPECT_FALSE(f.has_force);
   EXPECT_TRUE(f.has_wave);
   ASSERT_FALSE(f.gauges.empty());
-  for (const GaugeHeights& g : f.gauges) EXPECT_NEAR(g.mean, gauge_height(g.x, 2 * std::numbers::pi / f.length), 2e-3) << g.name;
+  for (const GaugeHeights& g : f.gauges)
+    EXPECT_NEAR(g.mean, gauge_height(g.x, 2 * std::numbers::pi / f.length), 2e-3) << g.name;
 
   // The dam break with a gauge in the column and two probes: P rises to a peak of 5000 Pa at t = 0.43 s
   // at the first, 4000 Pa at t = 0.5 s at the second, and falls back; η falls from 0 to −0.2 m.
@@ -269,7 +268,8 @@ TEST(AnalyzeRun, GaugesAndPressureProbesOfARunWithoutACaisson) {
   EXPECT_TRUE(d.gauges.empty());
   write_run_report(d);
   const std::string md = slurp(dam + "/report/summary.md");
-  EXPECT_NE(md.find("| P1 | 1.6100 | 0.0030 | 5000.0 | 0.4300 | 1.699 |"), std::string::npos) << md;  // 5000/(1000·9.81·0.3)
+  EXPECT_NE(md.find("| P1 | 1.6100 | 0.0030 | 5000.0 | 0.4300 | 1.699 |"), std::string::npos)
+      << md;  // 5000/(1000·9.81·0.3)
   EXPECT_NE(md.find("| H1 | 0.300 | -0.2000 | 0.0000 | -0.2000 |"), std::string::npos) << md;
   EXPECT_EQ(md.find("## Horizontal force"), std::string::npos) << md;
   EXPECT_EQ(md.find("## Formulas"), std::string::npos) << md;
@@ -315,7 +315,8 @@ TEST(AnalyzeRun, RowsOutOfOrderAreRefusedAndGapsReported) {
   const RunAnalysis r = analyze_run(dir, {});
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_NE(r.warnings[0].find("caisson_force.csv:1203: no rows from t = 12 s to t = 15 s, a gap of 3 s"),
-            std::string::npos) << r.warnings[0];
+            std::string::npos)
+      << r.warnings[0];
   write_run_report(r);
   const std::string md = slurp(dir + "/report/summary.md");
   EXPECT_NE(md.find("## Warnings\n\n- " + r.warnings[0]), std::string::npos) << md;

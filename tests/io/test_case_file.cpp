@@ -1,8 +1,8 @@
 // Every class of bad input is refused before any work, with file, line and key named on one line.
 #include "io/case_file.hpp"
 
-#include <gtest/gtest.h>
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>
@@ -76,8 +76,8 @@ TEST(CaseFile, GoodCaseIsAcceptedWithDefaultsFilledIn) {
   EXPECT_EQ(c.sph.density_diffusion, 0.0);  // off unless named
   // The resolved case holds every default and parses back to the same case.
   const std::string resolved = resolved_toml(c);
-  for (const char* key : {"cfl", "kernel", "h_coefficient", "snapshot_interval", "series_interval", "headroom",
-                          "density_diffusion"}) {
+  for (const char* key :
+       {"cfl", "kernel", "h_coefficient", "snapshot_interval", "series_interval", "headroom", "density_diffusion"}) {
     EXPECT_NE(resolved.find(key), std::string::npos) << key;
   }
   const Case again = parse_case(resolved, "resolved.toml");
@@ -123,14 +123,14 @@ TEST(CaseFile, OutOfRangeAndUnphysicalValuesAreRefused) {
   EXPECT_DOUBLE_EQ(parse_case(kGood, "good.toml", {"numerics.density_diffusion=0.1"}).sph.density_diffusion, 0.1);
   expect_refused(error_of(kGood, {"numerics.density_diffusion_form=marrone"}), "numerics.density_diffusion_form",
                  "unknown value");
-  EXPECT_TRUE(parse_case(kGood, "good.toml", {"numerics.density_diffusion_form=antuono"}).sph.density_diffusion_renormalised);
+  EXPECT_TRUE(
+      parse_case(kGood, "good.toml", {"numerics.density_diffusion_form=antuono"}).sph.density_diffusion_renormalised);
   expect_refused(error_of(edit("[[geometry.wall]]", "[numerics]\nkernel = \"gaussian\"\n[[geometry.wall]]")),
                  "numerics.kernel", "unknown value \"gaussian\"");
   expect_refused(error_of(edit("[time]", "[output]\nseries_interval = 0\n[time]")), "output.series_interval",
                  "must be > 0");
   expect_refused(error_of(edit("[time]", "[fluid]\ndensity = -1\n[time]")), "fluid.density", "must be > 0");
-  expect_refused(error_of(edit("[time]", "[checkpoint]\ninterval = -1\n[time]")), "checkpoint.interval",
-                 "must be ≥ 0");
+  expect_refused(error_of(edit("[time]", "[checkpoint]\ninterval = -1\n[time]")), "checkpoint.interval", "must be ≥ 0");
   expect_refused(error_of(edit("[time]", "[checkpoint]\nwall_interval = -1\n[time]")), "checkpoint.wall_interval",
                  "must be ≥ 0");
   expect_refused(error_of(edit("[time]", "[checkpoint]\nkeep = 0\n[time]")), "checkpoint.keep", "must be in [1, 1000]");
@@ -140,16 +140,17 @@ TEST(CaseFile, OutOfRangeAndUnphysicalValuesAreRefused) {
 TEST(CaseFile, PolylineThatDoesNotCloseIsRefused) {
   const std::string block = edit("name = \"tank\"", "name = \"tank\"\nclosed = true");
   expect_refused(error_of(block), "geometry.wall[0].points", "does not close");
-  const std::string open_polygon = edit("shape = \"below_level\"\nlevel = 0.3",
-                                        "shape = \"polygon\"\npoints = [[0.1, 0.1], [0.2, 0.1], [0.2, 0.2], [0.1, 0.25]]");
+  const std::string open_polygon =
+      edit("shape = \"below_level\"\nlevel = 0.3",
+           "shape = \"polygon\"\npoints = [[0.1, 0.1], [0.2, 0.1], [0.2, 0.2], [0.1, 0.25]]");
   expect_refused(error_of(open_polygon), "geometry.fluid[0].points", "does not close");
   expect_refused(error_of(edit("[0.5, 0.0], [0.5, 0.5]", "[0.5, 0.0], [0.5, 0.0]")), "geometry.wall[0].points",
                  "zero-length");
 }
 
 TEST(CaseFile, FluidOutsideTheWallsIsRefused) {
-  const std::string outside = edit("shape = \"below_level\"\nlevel = 0.3",
-                                   "shape = \"rectangle\"\nmin = [0.4, 0.0]\nmax = [0.7, 0.2]");
+  const std::string outside =
+      edit("shape = \"below_level\"\nlevel = 0.3", "shape = \"rectangle\"\nmin = [0.4, 0.0]\nmax = [0.7, 0.2]");
   expect_refused(error_of(outside), "geometry.fluid[0]", "outside the walls", 8);
   expect_refused(error_of(edit("level = 0.3", "level = 0.8")), "geometry.fluid[0].level", "above the top of the walls");
   // A region that starts beyond the walls' end is empty (fuzzing found it: its lattice's first column,
@@ -171,8 +172,9 @@ end = 1.0
 }
 
 TEST(CaseFile, OverridesFromTheCommandLine) {
-  const Case c = parse_case(kGood, "good.toml", {"resolution.dx=0.02", "numerics.kernel=wendland_c2",
-                                                  "numerics.filter.type=none", "time.end=0.5"});
+  const Case c =
+      parse_case(kGood, "good.toml",
+                 {"resolution.dx=0.02", "numerics.kernel=wendland_c2", "numerics.filter.type=none", "time.end=0.5"});
   EXPECT_DOUBLE_EQ(c.sph.dx, 0.02);
   EXPECT_EQ(c.sph.kernel, "wendland_c2");
   EXPECT_EQ(c.sph.shepard.period, 0);
@@ -186,13 +188,15 @@ TEST(CaseFile, OverridesFromTheCommandLine) {
   expect_refused(error_of(kGood, {"numerics.kernel=gauss"}), "numerics.kernel", "unknown value");
   expect_refused(error_of(kGood, {"cfl"}), "--set cfl", "section.key=value");
   // The kernel correction restricted to a region needs the correction.
-  const Case kgc = parse_case(kGood, "good.toml", {"numerics.kernel_gradient_correction=true",
-                                                    "numerics.kernel_gradient_correction_x_min=0.2"});
+  const Case kgc =
+      parse_case(kGood, "good.toml",
+                 {"numerics.kernel_gradient_correction=true", "numerics.kernel_gradient_correction_x_min=0.2"});
   EXPECT_DOUBLE_EQ(kgc.sph.kernel_correction_x_min, 0.2);
   expect_refused(error_of(kGood, {"numerics.kernel_gradient_correction_x_min=0.2"}),
                  "numerics.kernel_gradient_correction_x_min", "needs kernel_gradient_correction = true");
   // An entry of an array of tables, counted from 0 as the errors name it.
-  const Case moved = parse_case(kGood, "good.toml", {"geometry.wall[0].points=[[0.0, 0.6], [0.0, 0.0], [0.7, 0.0], [0.7, 0.6]]"});
+  const Case moved =
+      parse_case(kGood, "good.toml", {"geometry.wall[0].points=[[0.0, 0.6], [0.0, 0.0], [0.7, 0.0], [0.7, 0.6]]"});
   EXPECT_DOUBLE_EQ(moved.walls[0].points[2][0], 0.7);
   expect_refused(error_of(kGood, {"geometry.wall[3].name=x"}), "geometry.wall[3]", "names no table");
   expect_refused(error_of(kGood, {"geometry.fluid[99999999999999999999].x_min=1"}),
@@ -286,7 +290,8 @@ TEST(CaseFile, PressureProbes) {
       {"pressure_probe=[{x=3.1, z=0.1}]", "pressure_probe[0].x", "outside the walls"},
       {"pressure_probe=[{x=1.0, z=-0.1}]", "pressure_probe[0].z", "outside the walls"},
       {"pressure_probe=[{x=1.0}]", "pressure_probe[0].z", "missing"},
-      {"pressure_probe=[{x=1.0, z=0.1, name=\"a\"}, {x=2.0, z=0.1, name=\"a\"}]", "pressure_probe[1].name", "already the name"},
+      {"pressure_probe=[{x=1.0, z=0.1, name=\"a\"}, {x=2.0, z=0.1, name=\"a\"}]", "pressure_probe[1].name",
+       "already the name"},
       {"pressure_probe=[{x=1.0, z=0.1, y=0.0}]", "pressure_probe[0].y", "unknown key"},
   }};
   for (const auto& [set, key, reason] : bad) expect_refused(error_of(kFlume, {set}), key, reason);
@@ -416,8 +421,10 @@ TEST(CaseFile, BreakwaterDrawsItsWallsAndTheCaissonFace) {
       {"berm_width = 0.20", "berm_width = 0.80", "breakwater.caisson_face_x", "would not rise"},
       {"berm_width = 0.20", "berm_width = 0.2\ncaisson_crest_z = 0.1", "breakwater.caisson_crest_z", "above the berm"},
       {"berm_width = 0.20", "berm_width = 0.2\ncaisson_width = 0.01", "breakwater.caisson_width", "must be ≥ 2h"},
-      {"berm_width = 0.20", "berm_width = 0.2\n[breakwater.force]\nl_int = 0.005", "breakwater.force.l_int", "must be > dx"},
-      {"berm_width = 0.20", "berm_width = 0.2\nequivalent_berm = \"toe\"", "breakwater.equivalent_berm", "unknown value"},
+      {"berm_width = 0.20", "berm_width = 0.2\n[breakwater.force]\nl_int = 0.005", "breakwater.force.l_int",
+       "must be > dx"},
+      {"berm_width = 0.20", "berm_width = 0.2\nequivalent_berm = \"toe\"", "breakwater.equivalent_berm",
+       "unknown value"},
       {"level = 0.326", "level = 0.15", "breakwater.mound_height", "above the berm"},
       // Still water over the crest: refused by the reader, so that check, formulas and run agree.
       {"level = 0.326", "level = 0.6", "breakwater.caisson_crest_z", "below the still-water level"},
@@ -444,7 +451,8 @@ TEST(CaseFile, BaseFileIsMergedUnderTheCase) {
                                                 fmt::format("wavemaker.height={}", c.wavemaker->height),
                                                 fmt::format("case.name=\"{}\"", c.name),
                                                 fmt::format("case.description=\"{}\"", c.description)});
-    EXPECT_EQ(resolved_toml(c).substr(resolved_toml(c).find('\n')), resolved_toml(same).substr(resolved_toml(same).find('\n')))
+    EXPECT_EQ(resolved_toml(c).substr(resolved_toml(c).find('\n')),
+              resolved_toml(same).substr(resolved_toml(same).find('\n')))
         << "case " << n;
   }
   // An error in the base names the base file; a missing base is refused.
@@ -472,16 +480,17 @@ TEST(CaseFile, NumericsPresetGivesDefaultsThatTheCaseOverrides) {
   EXPECT_DOUBLE_EQ(waves.h_coefficient, 1.2);
   EXPECT_DOUBLE_EQ(waves.sph.h, 1.2 * std::sqrt(2.0) * waves.sph.dx);
   EXPECT_DOUBLE_EQ(waves.sph.density_diffusion, 0.1);
-  EXPECT_EQ(waves.sph.shepard.period, 0);  // no Shepard filter
-  ASSERT_EQ(waves.walls.size(), 4u);       // flume, paddle, mound, caisson
+  EXPECT_EQ(waves.sph.shepard.period, 0);                                // no Shepard filter
+  ASSERT_EQ(waves.walls.size(), 4u);                                     // flume, paddle, mound, caisson
   for (const WallSpec& w : waves.walls) EXPECT_EQ(w.type, 1) << w.name;  // dummy_free_slip
   // Everything else is case 8's.
   EXPECT_DOUBLE_EQ(waves.wavemaker->height, ref.wavemaker->height);
   EXPECT_EQ(waves.sph.kernel_correction, ref.sph.kernel_correction);
 
   // The case's own keys win over the preset's.
-  const Case mixed = load_case(dir + "case08_waves.toml", {"numerics.kernel=\"quadratic\"", "geometry.wall[1].type=\"repulsive\"",
-                                                           "breakwater.wall_type=\"dummy_no_slip\"", "resolution.h_coefficient=1.0"});
+  const Case mixed =
+      load_case(dir + "case08_waves.toml", {"numerics.kernel=\"quadratic\"", "geometry.wall[1].type=\"repulsive\"",
+                                            "breakwater.wall_type=\"dummy_no_slip\"", "resolution.h_coefficient=1.0"});
   EXPECT_EQ(mixed.sph.kernel, "quadratic");
   EXPECT_DOUBLE_EQ(mixed.h_coefficient, 1.0);
   EXPECT_EQ(mixed.walls[0].type, 1);
@@ -492,8 +501,8 @@ TEST(CaseFile, NumericsPresetGivesDefaultsThatTheCaseOverrides) {
 }
 
 TEST(CaseFile, ShippedCasesAreValid) {
-  for (const char* name : {"still_tank", "dam_break", "flume", "flume_empty", "breakwater/still_water", "breakwater/case08",
-                           "breakwater/case08_waves"}) {
+  for (const char* name : {"still_tank", "dam_break", "flume", "flume_empty", "breakwater/still_water",
+                           "breakwater/case08", "breakwater/case08_waves"}) {
     const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/" + name + ".toml");
     const Scene s = build_scene(c);
     EXPECT_GT(s.n_fluid, 1000u) << name;

@@ -56,11 +56,17 @@ TEST(Checkpoint, StateFieldsAndValuesRoundTripExactly) {
   const std::string dir = fresh("round_trip");
   const Particles s = some_particles(37);
   Values in;
-  in.clock = {.t = 1.0 / 3.0, .step = 12345678901ull, .dt = 1e-5 / 7, .dt_next = 2e-5 / 7, .n_lost = 3,
-              .n_overtopped = 5, .overtopped_volume = 0.1 / 9};
+  in.clock = {.t = 1.0 / 3.0,
+              .step = 12345678901ull,
+              .dt = 1e-5 / 7,
+              .dt_next = 2e-5 / 7,
+              .n_lost = 3,
+              .n_overtopped = 5,
+              .overtopped_volume = 0.1 / 9};
   in.flag = true;
   in.times = {0.5, 1.0 / 7.0};
-  const std::string path = write_checkpoint(dir, 42, s, "name = \"x\"\n", [&](StateVisitor& v) { in.visit(v); }, 2);
+  const std::string path = write_checkpoint(
+      dir, 42, s, "name = \"x\"\n", [&](StateVisitor& v) { in.visit(v); }, 2);
   EXPECT_EQ(fs::path(path).filename(), "checkpoint_000000000042.h5");
   Checkpoint c = Checkpoint::read(path);
   EXPECT_EQ(c.case_text(), "name = \"x\"\n");
@@ -97,7 +103,8 @@ TEST(Checkpoint, StateFieldsAndValuesRoundTripExactly) {
 TEST(Checkpoint, AMissingValueIsAnIncompatibility) {
   const std::string dir = fresh("missing");
   Values in;
-  const std::string path = write_checkpoint(dir, 1, some_particles(3), "", [&](StateVisitor& v) { in.clock.visit_state(v); }, 2);
+  const std::string path = write_checkpoint(
+      dir, 1, some_particles(3), "", [&](StateVisitor& v) { in.clock.visit_state(v); }, 2);
   const Checkpoint c = Checkpoint::read(path);
   Values out;
   try {
@@ -112,8 +119,9 @@ TEST(Checkpoint, AMissingValueIsAnIncompatibility) {
 TEST(Checkpoint, AnotherBuildIsRefusedAsIncompatible) {
   const std::string dir = fresh("other_build");
   Values v;
-  write_checkpoint(dir, 3, some_particles(2), "", [&](StateVisitor& sv) { v.visit(sv); }, 2,
-                   CheckpointIdentity{.build = "0123abc Debug"});
+  write_checkpoint(
+      dir, 3, some_particles(2), "", [&](StateVisitor& sv) { v.visit(sv); }, 2,
+      CheckpointIdentity{.build = "0123abc Debug"});
   try {
     newest_valid_checkpoint(dir, [](const std::string& w) { ADD_FAILURE() << "warned: " << w; });
     ADD_FAILURE() << "a checkpoint of another build was taken";
@@ -127,15 +135,16 @@ TEST(Checkpoint, AnotherBuildIsRefusedAsIncompatible) {
 TEST(Checkpoint, AnotherFormatIsRefusedAsIncompatible) {
   const std::string dir = fresh("other_format");
   Values v;
-  write_checkpoint(dir, 3, some_particles(2), "", [&](StateVisitor& sv) { v.visit(sv); }, 2,
-                   CheckpointIdentity{.format = kCheckpointFormat + 1});
+  write_checkpoint(
+      dir, 3, some_particles(2), "", [&](StateVisitor& sv) { v.visit(sv); }, 2,
+      CheckpointIdentity{.format = kCheckpointFormat + 1});
   try {
     newest_valid_checkpoint(dir, [](const std::string& w) { ADD_FAILURE() << "warned: " << w; });
     ADD_FAILURE() << "a checkpoint of another format was taken";
   } catch (const CheckpointError& e) {
     EXPECT_TRUE(e.incompatible);
-    EXPECT_NE(std::string(e.what()).find(fmt::format("format {} (this build reads format {})", kCheckpointFormat + 1,
-                                                     kCheckpointFormat)),
+    EXPECT_NE(std::string(e.what()).find(
+                  fmt::format("format {} (this build reads format {})", kCheckpointFormat + 1, kCheckpointFormat)),
               std::string::npos)
         << e.what();
   }
@@ -146,7 +155,8 @@ TEST(Checkpoint, KeepsTheNewestAndLeavesNoTemporaryFile) {
   const std::string dir = fresh("keep");
   Values v;
   for (std::uint64_t step : {5, 10, 15, 20}) {
-    write_checkpoint(dir, step, some_particles(2), "", [&](StateVisitor& sv) { v.visit(sv); }, 2);
+    write_checkpoint(
+        dir, step, some_particles(2), "", [&](StateVisitor& sv) { v.visit(sv); }, 2);
   }
   const std::vector<std::string> all = list_checkpoints(dir);
   ASSERT_EQ(all.size(), 2u);
@@ -161,7 +171,8 @@ TEST(Checkpoint, NoFlippedByteOrTruncationReadsBackAsADifferentValidCheckpoint) 
   Values in;
   in.clock.t = 0.25;
   in.times = {1, 2, 3};
-  const std::string path = write_checkpoint(dir, 7, s, "case", [&](StateVisitor& v) { in.visit(v); }, 1);
+  const std::string path = write_checkpoint(
+      dir, 7, s, "case", [&](StateVisitor& v) { in.visit(v); }, 1);
   std::string bytes;
   {
     std::ifstream f(path, std::ios::binary);
@@ -171,8 +182,10 @@ TEST(Checkpoint, NoFlippedByteOrTruncationReadsBackAsADifferentValidCheckpoint) 
   const auto same_as_written = [&](Checkpoint& c) {
     Values out;
     c.restore([&](StateVisitor& v) { out.visit(v); });
-    bool same = out.clock.t == in.clock.t && out.times == in.times && c.case_text() == "case" && c.particles().size() == s.size();
-    for (std::size_t i = 0; same && i < s.size(); ++i) same = c.particles().x[i] == s.x[i] && c.particles().tau_xz[i] == s.tau_xz[i];
+    bool same = out.clock.t == in.clock.t && out.times == in.times && c.case_text() == "case" &&
+                c.particles().size() == s.size();
+    for (std::size_t i = 0; same && i < s.size(); ++i)
+      same = c.particles().x[i] == s.x[i] && c.particles().tau_xz[i] == s.tau_xz[i];
     return same;
   };
   int detected = 0, harmless = 0;

@@ -47,7 +47,8 @@ TEST(CsvTable, ColumnsCommentsAbsentValuesAndAHalfWrittenLastLine) {
 }
 
 TEST(CsvTable, BadFilesAreNamedWithTheLine) {
-  EXPECT_EQ(error_of(write("short.csv", "t,a\n0,1\n1\n2,3\n")), write("short.csv", "t,a\n0,1\n1\n2,3\n") + ":3: 1 cells for 2 columns");
+  EXPECT_EQ(error_of(write("short.csv", "t,a\n0,1\n1\n2,3\n")),
+            write("short.csv", "t,a\n0,1\n1\n2,3\n") + ":3: 1 cells for 2 columns");
   const std::string bad = write("bad.csv", "t,a\n0,1\n1,x2\n");
   EXPECT_EQ(error_of(bad), bad + ":3: column 'a': 'x2' is not a number");
   const std::string twice = write("twice.csv", "t,a,a\n");

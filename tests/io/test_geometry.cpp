@@ -21,7 +21,7 @@ TEST(Geometry, BedUnderAPointFollowsTheWalls) {
   EXPECT_NEAR(bed_z_at(c.walls, 3.64, swl), slope * (3.64 - 3.62), 1e-9);  // SL2: 7 mm
   EXPECT_NEAR(bed_z_at(c.walls, 3.94, swl), slope * (3.94 - 3.62), 1e-9);  // SL3: 0.111 m
   EXPECT_NEAR(bed_z_at(c.walls, 4.25, swl), 0.181, 1e-9);                  // the berm
-  EXPECT_TRUE(std::isnan(bed_z_at(c.walls, 3.94, 0.05)));  // no wall at or below z = 0.05 m there
+  EXPECT_TRUE(std::isnan(bed_z_at(c.walls, 3.94, 0.05)));                  // no wall at or below z = 0.05 m there
   EXPECT_TRUE(std::isnan(bed_z_at(c.walls, 50.0, swl)));
 }
 

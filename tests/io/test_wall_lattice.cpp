@@ -38,7 +38,7 @@ TEST(WallLattice, SharedVerticesMoveAlikeAndRepulsiveWallsStay) {
   const double dx = 0.01;
   WallSpec bed, face;
   bed.points = {{0.0, 0.0034}, {1.0, 0.0034}, {1.5034, 0.2}};  // fluid above (on the left going +x)
-  face.points = {{1.5034, 0.2}, {1.5034, 0.5}};                 // fluid at x < 1.5034 (on the left going up)
+  face.points = {{1.5034, 0.2}, {1.5034, 0.5}};                // fluid at x < 1.5034 (on the left going up)
   bed.type = face.type = 1;
   WallSpec stays = bed;
   stays.type = kRepulsiveWallType;
@@ -46,10 +46,10 @@ TEST(WallLattice, SharedVerticesMoveAlikeAndRepulsiveWallsStay) {
   ASSERT_EQ(out.size(), 3u);
   EXPECT_EQ(out[0].points[0], (Point{0.0, 0.0}));  // the bed onto z = 0
   EXPECT_EQ(out[0].points[1], (Point{1.0, 0.0}));
-  EXPECT_NEAR(out[1].points[0][0], 1.5, 1e-12);    // the face onto x = 1.5
+  EXPECT_NEAR(out[1].points[0][0], 1.5, 1e-12);  // the face onto x = 1.5
   EXPECT_NEAR(out[1].points[1][0], 1.5, 1e-12);
   EXPECT_EQ(out[1].points[1][1], 0.5);
-  EXPECT_EQ(out[0].points[2], out[1].points[0]);   // the slope's top follows the face, alike in both walls
+  EXPECT_EQ(out[0].points[2], out[1].points[0]);  // the slope's top follows the face, alike in both walls
   EXPECT_EQ(out[0].points[2][1], 0.2);
   EXPECT_EQ(out[2].points, stays.points);
 }
@@ -71,8 +71,8 @@ TEST(WallLattice, ASegmentThatShrinksToNothingIsRefused) {
 // face, its first row over the berm and over the bed stand exactly one spacing from the wall's first row.
 TEST(WallLattice, Case8FluidStandsOneSpacingFromTheFaceBermAndBed) {
   const double dx = 0.008, inf = std::numeric_limits<double>::infinity();
-  const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/case08_waves.toml",
-                           {"resolution.dx=0.008"});
+  const Case c =
+      load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/case08_waves.toml", {"resolution.dx=0.008"});
   const Scene sc = build_scene(c);
   const Particles& s = sc.particles;
   // The first row (nearest the fluid) of the walls, and the fluid's particles nearest them.
@@ -81,16 +81,22 @@ TEST(WallLattice, Case8FluidStandsOneSpacingFromTheFaceBermAndBed) {
     const bool fluid = i < sc.n_fluid;
     const double x = s.x[i], z = s.z[i];
     if (z > 0.2 && z < 0.3 && x > 4.3 && x < 4.4) {
-      if (fluid) face_fluid = std::max(face_fluid, x);
-      else face_wall = std::min(face_wall, x);
+      if (fluid)
+        face_fluid = std::max(face_fluid, x);
+      else
+        face_wall = std::min(face_wall, x);
     }
     if (x > 4.15 && x < 4.33 && z < 0.25) {
-      if (fluid) berm_fluid = std::min(berm_fluid, z);
-      else berm_wall = std::max(berm_wall, z);
+      if (fluid)
+        berm_fluid = std::min(berm_fluid, z);
+      else
+        berm_wall = std::max(berm_wall, z);
     }
     if (x > 0.5 && x < 3.5) {
-      if (fluid) bed_fluid = std::min(bed_fluid, z);
-      else bed_wall = std::max(bed_wall, z);
+      if (fluid)
+        bed_fluid = std::min(bed_fluid, z);
+      else
+        bed_wall = std::max(bed_wall, z);
     }
   }
   EXPECT_NEAR(face_wall, 4.344, 1e-9);  // x = 4.34 m, a tie at 542.5 dx: away from the fluid

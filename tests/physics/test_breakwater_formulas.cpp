@@ -145,17 +145,17 @@ struct MapRow {
 
 // One row per cell of the map (DESIGN.md appendix), in the map's order.
 constexpr MapRow kRows[] = {
-    {0.10, 0.20, 0.3, Regime::kQuasiStanding, "quasi-standing"},            // vertical, small waves
-    {0.10, 0.50, 0.3, Regime::kImpact, "impact"},                           // vertical, large waves
-    {0.45, 0.30, 0.3, Regime::kQuasiStanding, "quasi-standing"},            // low mound, small waves
+    {0.10, 0.20, 0.3, Regime::kQuasiStanding, "quasi-standing"},                 // vertical, small waves
+    {0.10, 0.50, 0.3, Regime::kImpact, "impact"},                                // vertical, large waves
+    {0.45, 0.30, 0.3, Regime::kQuasiStanding, "quasi-standing"},                 // low mound, small waves
     {0.45, 0.40, 0.3, Regime::kSlightlyBreaking, "slightly breaking / impact"},  // low mound, large waves
-    {0.75, 0.20, 0.3, Regime::kQuasiStanding, "quasi-standing"},            // high mound, small waves
+    {0.75, 0.20, 0.3, Regime::kQuasiStanding, "quasi-standing"},                 // high mound, small waves
     {0.75, 0.40, 0.05, Regime::kImpact, "impact (B* below the map's narrow berm, 0.08)"},
-    {0.75, 0.40, 0.10, Regime::kImpact, "impact"},                          // narrow berm
-    {0.75, 0.40, 0.20, Regime::kImpact, "impact / slightly breaking"},      // moderate berm
-    {0.75, 0.40, 0.50, Regime::kBroken, "broken"},                          // wide berm
-    {0.75, 0.70, 0.20, Regime::kBroken, "broken"},                          // high mound, large waves
-    {0.95, 0.40, 0.20, Regime::kBroken, "broken"},                          // rubble mound
+    {0.75, 0.40, 0.10, Regime::kImpact, "impact"},                      // narrow berm
+    {0.75, 0.40, 0.20, Regime::kImpact, "impact / slightly breaking"},  // moderate berm
+    {0.75, 0.40, 0.50, Regime::kBroken, "broken"},                      // wide berm
+    {0.75, 0.70, 0.20, Regime::kBroken, "broken"},                      // high mound, large waves
+    {0.95, 0.40, 0.20, Regime::kBroken, "broken"},                      // rubble mound
 };
 
 TEST(Proverbs, EveryCellOfTheMap) {
@@ -179,8 +179,7 @@ TEST(Proverbs, EveryCellOfTheMap) {
 
 TEST(Proverbs, ThresholdsBelongToTheBandAbove) {
   const auto at = [](double hb, double Hs, double B) {
-    return proverbs_regime({.h_s = 1, .h_b = hb, .H_si = Hs, .L = 1, .B = B, .berm_width = BermWidth::kCrest})
-        .regime;
+    return proverbs_regime({.h_s = 1, .h_b = hb, .H_si = Hs, .L = 1, .B = B, .berm_width = BermWidth::kCrest}).regime;
   };
   EXPECT_EQ(at(0.3, 0.4, 0.2), Regime::kSlightlyBreaking);  // h_b* = 0.3: low mound
   EXPECT_EQ(at(0.6, 0.3, 0.2), Regime::kImpact);            // h_b* = 0.6: high mound

@@ -161,7 +161,7 @@ TEST(DensityDiffusion, ADensityBumpSpreads) {
     forces.evaluate(s, ci);
     const double before = peak();
     for (std::size_t i = 0; i < s.size(); ++i) s.rho[i] += dt * s.drho[i];
-    ASSERT_LT(peak(), before);  // falls at every step
+    ASSERT_LT(peak(), before);                                                // falls at every step
     ASSERT_GE(*std::min_element(s.rho.begin(), s.rho.end()), 1000.0 - 1e-9);  // no undershoot
   }
   EXPECT_LT(peak(), 0.7 * peak0);

@@ -192,9 +192,11 @@ TEST(ForceAnalysis, DoubleFirstPeakIsOneF1) {
   // Two impact spikes 0.04 s apart (the second higher), then the fall-back hump; sampled finely enough
   // (1 ms) that the filter keeps the two spikes apart.
   const double dt = 0.001;
-  const Series raw = sample([](double t) {
-    return 200 + pulse(t, 0.30, 900, 0.008) + pulse(t, 0.34, 1100, 0.008) + pulse(t, 0.75, 500, 0.12);
-  }, 15, dt);
+  const Series raw = sample(
+      [](double t) {
+        return 200 + pulse(t, 0.30, 900, 0.008) + pulse(t, 0.34, 1100, 0.008) + pulse(t, 0.75, 500, 0.12);
+      },
+      15, dt);
   for (const bool filtered : {false, true}) {
     Series s = raw;
     if (filtered) s.f = moving_average(raw.f);
@@ -203,9 +205,9 @@ TEST(ForceAnalysis, DoubleFirstPeakIsOneF1) {
     for (std::size_t k = 0; k < r.windows.size(); ++k) {
       const WavePeaks& p = r.peaks[k];
       ASSERT_TRUE(p.f1 && p.f2) << k;
-      EXPECT_NEAR(phase(p.f1->t), 0.34, 0.002) << filtered;  // the higher spike, not the first
+      EXPECT_NEAR(phase(p.f1->t), 0.34, 0.002) << filtered;             // the higher spike, not the first
       EXPECT_GT(p.f1->value, filtered ? s.f[p.f1->index - 40] : 1290);  // above the first spike, 40 ms before
-      EXPECT_NEAR(phase(p.f2->t), 0.75, 0.002) << filtered;  // not the second spike
+      EXPECT_NEAR(phase(p.f2->t), 0.75, 0.002) << filtered;             // not the second spike
       EXPECT_NEAR(p.f2->value, 700, 2);
     }
   }
@@ -282,8 +284,7 @@ TEST(ForceAnalysis, NoWaveAcrossAGapAndNoCostForAnEmptySpan) {
     Series far = s;
     far.t.push_back(t_far);
     far.f.push_back(far.f.back());
-    EXPECT_EQ(force_wave_windows(far.t, far.f, kT, 2.0).size(), force_wave_windows(s.t, s.f, kT, 2.0).size())
-        << t_far;
+    EXPECT_EQ(force_wave_windows(far.t, far.f, kT, 2.0).size(), force_wave_windows(s.t, s.f, kT, 2.0).size()) << t_far;
   }
 }
 

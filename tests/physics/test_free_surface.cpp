@@ -23,7 +23,8 @@ Particles lattice_water(Level level, double jitter = 0.0, unsigned seed = 1) {
   Particles s;
   for (int i = 1; i <= 100; ++i) {
     const double x = i * kDx;
-    for (int j = 1; j * kDx <= level(x) + 1e-12; ++j) s.push(Kind::kFluid, x + u(rng), j * kDx + u(rng), kDx * kDx * 1000, 1000);
+    for (int j = 1; j * kDx <= level(x) + 1e-12; ++j)
+      s.push(Kind::kFluid, x + u(rng), j * kDx + u(rng), kDx * kDx * 1000, 1000);
   }
   return s;
 }

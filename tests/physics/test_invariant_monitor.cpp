@@ -126,14 +126,14 @@ TEST(InvariantMonitor, DensityOutOfItsBandWarnsAtFirstAndAtEachDoublingAndStopsB
   EXPECT_EQ(w[0].particle, s.id[5]);
   EXPECT_NEAR(w[0].value, -0.15, 1e-12);
   EXPECT_TRUE(m.check(s, clock_at(1, 2)).empty());  // the same one again: not repeated
-  s.rho[6] = 1.12 * kRho0;                           // two out: twice as many
+  s.rho[6] = 1.12 * kRho0;                          // two out: twice as many
   w = m.check(s, clock_at(1, 3));
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0].particle, s.id[5]);  // the one farthest out
   EXPECT_NE(w[0].message.find("2 fluid particles"), std::string::npos) << w[0].message;
   for (std::size_t i = 10; i < 16; ++i) s.rho[i] = 1.2 * kRho0;  // 8 out: 1 %, still allowed
-  EXPECT_EQ(m.check(s, clock_at(1, 4)).size(), 1u);                 // 8 ≥ 2 × 2: reported
-  s.rho[16] = 1.2 * kRho0;                                          // 9 > 8: the run stops
+  EXPECT_EQ(m.check(s, clock_at(1, 4)).size(), 1u);              // 8 ≥ 2 × 2: reported
+  s.rho[16] = 1.2 * kRho0;                                       // 9 > 8: the run stops
   NumericalEvent e = fatal_event(m, s, clock_at(1, 5));
   EXPECT_EQ(e.name, "density");
   EXPECT_EQ(e.particle, s.id[10]);
@@ -170,7 +170,10 @@ TEST(InvariantMonitor, TheWarningsCountersGoIntoCheckpoints) {
     std::map<std::string, double, std::less<>> v;
     bool restore = false;
     void value(std::string_view n, double& x) override {
-      if (restore) x = v.at(std::string(n)); else v[std::string(n)] = x;
+      if (restore)
+        x = v.at(std::string(n));
+      else
+        v[std::string(n)] = x;
     }
     void value(std::string_view, std::uint64_t&) override {}
     void value(std::string_view, bool&) override {}

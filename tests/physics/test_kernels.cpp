@@ -46,8 +46,8 @@ TYPED_TEST(KernelTest, PartitionOfUnityOnALattice) {
   // and 1.0e-2 (Wendland C2), printed here; only the convergence is asserted.
   const double e13 = lattice_error<TypeParam>(1.3), e3 = lattice_error<TypeParam>(3.0);
   const double e10 = lattice_error<TypeParam>(10.0);
-  std::printf("%s: |sum W V - 1| = %.2e (h/dx 1.3), %.2e (3), %.2e (10)\n", std::string(TypeParam::kName).c_str(),
-              e13, e3, e10);
+  std::printf("%s: |sum W V - 1| = %.2e (h/dx 1.3), %.2e (3), %.2e (10)\n", std::string(TypeParam::kName).c_str(), e13,
+              e3, e10);
   EXPECT_LT(e10, 1e-3);
   EXPECT_LT(e3, e13);
 }

@@ -62,8 +62,8 @@ TEST(LinearWaves, ShallowAndDeepLimits) {
 TEST(LinearWaves, BieselTransferFunctionAgainstItsSinhForm) {
   // H/S = 2(cosh 2kd − 1)/(sinh 2kd + 2kd) = 4 sinh² kd / (sinh 2kd + 2kd) (Dean & Dalrymple 1991,
   // eq. 6.21), evaluated for a table of (d, T) pairs with k from the bisection twin.
-  const double pairs[][2] = {{0.186, 1.3}, {0.326, 1.3}, {0.346, 1.3}, {0.5, 1.0}, {0.5, 3.0}, {1.0, 0.8},
-                             {2.0, 6.0}, {0.1, 2.0}};
+  const double pairs[][2] = {{0.186, 1.3}, {0.326, 1.3}, {0.346, 1.3}, {0.5, 1.0},
+                             {0.5, 3.0},   {1.0, 0.8},   {2.0, 6.0},   {0.1, 2.0}};
   for (const auto& [d, T] : pairs) {
     const double omega = 2 * kPi / T;
     const double kd = static_cast<double>(kd_by_bisection(static_cast<long double>(omega) * omega * d / g));

@@ -59,13 +59,15 @@ Piston drive(bool absorption, double t_end, Offset offset, double* max_abs_corre
 
 TEST(Piston, WithoutAbsorptionThePaddleFollowsTheTarget) {
   double worst = 0;
-  drive(false, 20.0, [](double) { return 0.01; }, &worst);
+  drive(
+      false, 20.0, [](double) { return 0.01; }, &worst);
   EXPECT_EQ(worst, 0.0);
 }
 
 TEST(Piston, MeasuringTheTargetNeedsNoCorrection) {
   double worst = 0;
-  drive(true, 20.0, [](double) { return 0.0; }, &worst);
+  drive(
+      true, 20.0, [](double) { return 0.0; }, &worst);
   EXPECT_LT(worst, 1e-12);
 }
 
@@ -93,12 +95,14 @@ TEST(Piston, ASteadyGaugeOffsetDoesNotMakeThePaddleDrift) {
   // without the drift correction the paddle would walk off at √(g/d)·4 mm ≈ 22 mm/s, 0.9 m over 40 s.
   // The first measurement sets the band-pass at rest: no correction at all.
   double worst = 0;
-  drive(true, 40.0, [](double) { return 0.004; }, &worst);
+  drive(
+      true, 40.0, [](double) { return 0.004; }, &worst);
   EXPECT_LT(worst, 1e-12);
   // A level change later in the run (δη = 1 mm of set-down from t = 10 s) moves the paddle by the
   // integral of the band-pass's step response, √(g/d)·δη/(Qω) = 1.1 mm, overshooting it by at most
   // e^(−πζ/√(1−ζ²)) = 16 % (ζ = 1/(2Q)); the restoring term takes it back.
-  const Piston pis = drive(true, 40.0, [](double t) { return t < 10.0 ? 0.0 : -0.001; }, &worst);
+  const Piston pis = drive(
+      true, 40.0, [](double t) { return t < 10.0 ? 0.0 : -0.001; }, &worst);
   const double w = pis.params().wave.omega, zeta = 0.5 / kAbsorptionQ;
   const double settle = std::sqrt(9.81 / 0.326) * 0.001 / (kAbsorptionQ * w);
   EXPECT_LT(worst, settle * (1 + std::exp(-M_PI * zeta / std::sqrt(1 - zeta * zeta)))) << "largest excursion";

@@ -88,7 +88,8 @@ TEST(PointPressure, ReadsZeroInTheAirAndTheWaterNearestWithinReach) {
   const CellIndex ci = sorted(s);
   const QuadraticKernel k(kH);
   EXPECT_EQ(point_pressure(s, ci, k, kEos, 0.5, 0.4 + 2.0 * kH), 0.0);
-  EXPECT_NEAR(point_pressure(s, ci, k, kEos, 0.5, 0.4 + 2.0 * kH - 1e-4), kRho0 * kG * (kTop - 0.4), 5e-5 * kRho0 * kG * kTop);
+  EXPECT_NEAR(point_pressure(s, ci, k, kEos, 0.5, 0.4 + 2.0 * kH - 1e-4), kRho0 * kG * (kTop - 0.4),
+              5e-5 * kRho0 * kG * kTop);
 }
 
 }  // namespace

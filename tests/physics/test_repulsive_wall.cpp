@@ -11,9 +11,9 @@ constexpr double kInvRhoGD = 1.0 / (kRho0 * kG * kD);
 
 TEST(RepulsiveWall, StillWaterDepthFactorFollowsTheDepth) {
   const double z_swl = kD;
-  EXPECT_DOUBLE_EQ(wall_depth_factor(z_swl + 0.05, z_swl, kD), 0.02);        // above the still water
+  EXPECT_DOUBLE_EQ(wall_depth_factor(z_swl + 0.05, z_swl, kD), 0.02);  // above the still water
   EXPECT_DOUBLE_EQ(wall_depth_factor(z_swl - 0.1, z_swl, kD), 0.02 + 0.1 / kD);
-  EXPECT_DOUBLE_EQ(wall_depth_factor(0.001, z_swl, kD), 1.0);                 // next to the bed
+  EXPECT_DOUBLE_EQ(wall_depth_factor(0.001, z_swl, kD), 1.0);  // next to the bed
 }
 
 TEST(RepulsiveWall, PressureDepthFactorIsTheStillWaterOneAtRest) {

@@ -29,7 +29,8 @@ Series sample(F f, double t_end, double dt) {
 TEST(WaveAnalysis, ZeroCrossingHeightsAndPeriodsOfASteepWave) {
   // A second-order Stokes-like profile (crests higher than troughs are deep) on an offset level.
   const double T = 1.3, w = 2 * kPi / T, a = 0.05;
-  const Series s = sample([&](double t) { return 0.004 + a * std::cos(w * t) + 0.2 * a * std::cos(2 * w * t); }, 20, 0.01);
+  const Series s =
+      sample([&](double t) { return 0.004 + a * std::cos(w * t) + 0.2 * a * std::cos(2 * w * t); }, 20, 0.01);
   const auto waves = zero_upcrossing_waves(s.t, s.eta, 5.0, 15.0);
   ASSERT_GE(waves.size(), 6u);
   for (const Wave& wv : waves) {
@@ -42,7 +43,8 @@ TEST(WaveAnalysis, ZeroCrossingHeightsAndPeriodsOfASteepWave) {
 
 TEST(WaveAnalysis, HarmonicFitRecoversAmplitudeAndPhase) {
   const double w = 4.8332194670612196;
-  const Series s = sample([&](double t) { return 0.01 + 0.047 * std::cos(w * t - 2.1) + 0.004 * std::cos(2 * w * t); }, 10, 0.01);
+  const Series s =
+      sample([&](double t) { return 0.01 + 0.047 * std::cos(w * t - 2.1) + 0.004 * std::cos(2 * w * t); }, 10, 0.01);
   const Harmonic h = fit_harmonic(s.t, s.eta, w, 4.5, 7.0);  // not a whole number of periods
   EXPECT_NEAR(h.amplitude, 0.047, 2e-4);
   EXPECT_NEAR(h.phase, 2.1, 5e-3);
@@ -58,10 +60,12 @@ TEST(WaveAnalysis, SeparationRecoversIncidentAndReflectedWaves) {
   for (const std::vector<double>& xs : {std::vector<double>{3.36, 3.64}, std::vector<double>{3.36, 3.64, 3.94}}) {
     std::vector<std::complex<double>> z;
     for (double x : xs) {
-      const Series s = sample([&](double t) {
-        return 0.003 + a_i * std::cos(w * t - k * x) + a_r * std::cos(w * t + k * x + theta) +
-               0.006 * std::cos(2 * w * t - 2 * k * x + 0.3);
-      }, 40, 0.002);
+      const Series s = sample(
+          [&](double t) {
+            return 0.003 + a_i * std::cos(w * t - k * x) + a_r * std::cos(w * t + k * x + theta) +
+                   0.006 * std::cos(2 * w * t - 2 * k * x + 0.3);
+          },
+          40, 0.002);
       const Harmonic h = fit_harmonic(s.t, s.eta, w, 10.0, 40.0);
       z.push_back(h.complex_amplitude());
     }
@@ -79,7 +83,9 @@ TEST(WaveAnalysis, SeparationRecoversIncidentAndReflectedWaves) {
 // apart see the same amplitude for any mix, and the separation is refused (Goda & Suzuki's spacing rule).
 TEST(WaveAnalysis, SeparationLimitsAndRefusedSpacing) {
   const double k = 2 * kPi / 2.0;
-  auto at = [&](double x, double a_i, double a_r) { return a_i * std::polar(1.0, -k * x) + a_r * std::polar(1.0, k * x); };
+  auto at = [&](double x, double a_i, double a_r) {
+    return a_i * std::polar(1.0, -k * x) + a_r * std::polar(1.0, k * x);
+  };
   const std::vector<double> xs{1.0, 1.3};
   const auto progressive = separate_incident_reflected(xs, std::vector{at(1.0, 0.05, 0), at(1.3, 0.05, 0)}, k);
   ASSERT_TRUE(progressive.has_value());

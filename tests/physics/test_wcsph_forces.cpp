@@ -22,14 +22,14 @@
 namespace wavesph {
 namespace {
 
-constexpr double kDx = 0.01;              // [m]
-constexpr double kH = 1.3 * kDx;          // [m]
-constexpr double kDepth = 0.1;            // still-water depth [m]
-constexpr double kWidth = 0.2;            // tank [m]
-constexpr double kRho0 = 1000.0;          // [kg/m³]
-constexpr double kG = -9.81;              // [m/s²]
-constexpr double kPistonU = 0.3;          // the moving wall's velocity [m/s]
-constexpr double kSlopeX0 = 0.13;         // the sloping wall runs from (kSlopeX0, 0) to (kSlopeX1, kSlopeZ1) [m]
+constexpr double kDx = 0.01;       // [m]
+constexpr double kH = 1.3 * kDx;   // [m]
+constexpr double kDepth = 0.1;     // still-water depth [m]
+constexpr double kWidth = 0.2;     // tank [m]
+constexpr double kRho0 = 1000.0;   // [kg/m³]
+constexpr double kG = -9.81;       // [m/s²]
+constexpr double kPistonU = 0.3;   // the moving wall's velocity [m/s]
+constexpr double kSlopeX0 = 0.13;  // the sloping wall runs from (kSlopeX0, 0) to (kSlopeX1, kSlopeZ1) [m]
 constexpr double kSlopeX1 = 0.19, kSlopeZ1 = 0.03;
 
 // How a wall particle's depth factor ε(z) is made (cases' `depth_factor`).
@@ -40,8 +40,7 @@ struct Scene {
   std::vector<DepthFactor> factor;  // per particle (walls only)
 };
 
-SphParams params(std::string_view kernel, std::string_view viscosity, bool xsph, bool kgc, double delta,
-                 bool antuono) {
+SphParams params(std::string_view kernel, std::string_view viscosity, bool xsph, bool kgc, double delta, bool antuono) {
   SphParams p;
   p.dx = kDx;
   p.h = kH;
@@ -87,8 +86,8 @@ void add_wall(Scene& sc, Kind kind, DepthFactor factor, double ax, double az, do
     sc.s.nz[i] = tx;
     sc.s.wall_db[i] = len / n;
     sc.s.vx[i] = vx;
-    sc.s.wall_eps_z[i] = factor == DepthFactor::kPressureOnly ? kSurfaceDepthFactor
-                                                               : wall_depth_factor(z, kDepth, kDepth);
+    sc.s.wall_eps_z[i] =
+        factor == DepthFactor::kPressureOnly ? kSurfaceDepthFactor : wall_depth_factor(z, kDepth, kDepth);
     sc.s.wall_eps_p[i] = factor == DepthFactor::kStillWater ? 0.0 : 1.0;
     sc.factor.resize(sc.s.size(), factor);
   }

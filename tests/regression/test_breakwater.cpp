@@ -45,7 +45,8 @@ void check_still_water(const std::string& name, const std::string& preset) {
   const Case c = shipped_case("breakwater/still_water",
                               {fmt::format("resolution.dx={}", kDx), fmt::format("numerics.preset=\"{}\"", preset)});
   ASSERT_EQ(c.preset, preset);
-  for (const WallSpec& w : c.walls) ASSERT_EQ(w.type, preset == "waves" ? 1 : 0) << w.name;  // dummy_free_slip, repulsive
+  for (const WallSpec& w : c.walls)
+    ASSERT_EQ(w.type, preset == "waves" ? 1 : 0) << w.name;  // dummy_free_slip, repulsive
   const RunSummary sum = run_quiet(c, name, 0);
   ASSERT_NEAR(sum.clock.t, c.t_end, 1e-12);
   EXPECT_EQ(sum.clock.n_lost, 0u);
@@ -158,7 +159,7 @@ TEST(Breakwater, DemoResumedFromItsLastButOneCheckpointGivesTheSameBits) {
     fs::copy(straight + "/" + sub, dir + "/" + sub, fs::copy_options::recursive);
   }
   const std::vector<std::string> checkpoints = list_checkpoints(dir);  // newest first
-  ASSERT_EQ(checkpoints.size(), 2u);  // t = 6 s and the end
+  ASSERT_EQ(checkpoints.size(), 2u);                                   // t = 6 s and the end
   fs::remove(checkpoints.front());
   const RunSummary sum = resume_quiet(dir, 2);
   EXPECT_EQ(sum.threads, 2);

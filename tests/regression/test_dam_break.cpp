@@ -15,7 +15,7 @@ using namespace wavesph::testing;
 
 constexpr double kA = 0.05715;  // column width a [m] (2.25 in)
 constexpr double kG = 9.81;
-constexpr double kX0 = 6 * kA;  // the symmetric column's centre line: the experiment's back wall [m]
+constexpr double kX0 = 6 * kA;     // the symmetric column's centre line: the experiment's back wall [m]
 constexpr double kDx = 2.8575e-3;  // CI resolution a/20 [m] (as in the --set below)
 
 // Linear interpolation of y(x) in a sorted table.
@@ -126,13 +126,16 @@ TEST(DamBreak, ColumnStartsToFallAsTheIncompressibleRelease) {
   };
   // Measured (fall over the ideal): 0.851 at a/20, 0.915 at a/40, 0.964 at a/80, the same to 1 % for a
   // sound-speed coefficient of 16, 40 or 80: the gap is the wall's layer, up to 2h thick, and closes at first
-  // order in dx (extrapolated, about 1.01: the ideal's own error at 30 ms, from the terms after t², is small). With DESIGN.md §2's still-water factor on the bed the column falls 0.53 (a/20) and 0.71
-  // (a/40) of the ideal: the bed keeps pushing with the hydrostatic load and lifts the column off itself.
-  // Tolerance: 20 % of the fall, i.e. a bed holding up to 0.27 + 0.2·0.73 = 0.42 of the weight on average over the first 30 ms.
+  // order in dx (extrapolated, about 1.01: the ideal's own error at 30 ms, from the terms after t², is small). With
+  // DESIGN.md §2's still-water factor on the bed the column falls 0.53 (a/20) and 0.71 (a/40) of the ideal: the bed
+  // keeps pushing with the hydrostatic load and lifts the column off itself. Tolerance: 20 % of the fall, i.e. a bed
+  // holding up to 0.27 + 0.2·0.73 = 0.42 of the weight on average over the first 30 ms.
   const double coarse = fall("2.8575e-3", "dam_break_release_a20");
   const double fine = fall("1.42875e-3", "dam_break_release_a40");
-  std::printf("[dam break] fall of the centre of mass at t = 30 ms over the incompressible release: %.3f at a/20, "
-              "%.3f at a/40\n", coarse, fine);
+  std::printf(
+      "[dam break] fall of the centre of mass at t = 30 ms over the incompressible release: %.3f at a/20, "
+      "%.3f at a/40\n",
+      coarse, fine);
   EXPECT_NEAR(coarse, 1.0, 0.20);
   EXPECT_NEAR(fine, 1.0, 0.20);
   EXPECT_LT(std::abs(fine - 1.0), std::abs(coarse - 1.0));  // it converges

@@ -61,9 +61,9 @@ void expect_nothing_behind_the_paddle(const std::string& dir, const RunSummary& 
 // milliseconds of phase, and the mean was of one wave or of two from one build to another.
 TEST(Flume, GenerationWavelengthAndHeightAtThePaddle) {
   const double L = kWave.length;
-  const Case c = shipped_case("flume", {kCiDx, points(5.5), gauge(0, L), gauge(1, 1.5 * L), gauge(2, 0.05 * L),
-                                        "gauge[2].name=NEAR", gauge(3, 5.5 - 0.5 * L), "time.end=7.8",
-                                        "output.snapshot_interval=2.5"});
+  const Case c = shipped_case(
+      "flume", {kCiDx, points(5.5), gauge(0, L), gauge(1, 1.5 * L), gauge(2, 0.05 * L), "gauge[2].name=NEAR",
+                gauge(3, 5.5 - 0.5 * L), "time.end=7.8", "output.snapshot_interval=2.5"});
   const RunSummary sum = run_quiet(c, "flume_generation", 1);
   const std::string dir = std::string(WAVESPH_TEST_OUTPUT) + "/flume_generation";
   expect_nothing_behind_the_paddle(dir, sum);
@@ -80,10 +80,12 @@ TEST(Flume, GenerationWavelengthAndHeightAtThePaddle) {
   double dphi = b.phase - a.phase;
   dphi += 2 * M_PI * std::round((k_theory * dx - dphi) / (2 * M_PI));
   const double L_measured = 2 * M_PI * dx / dphi;
-  std::printf("[flume generation] G1 (1 L): %zu waves, mean height %.4f m (target %.3f, %+.1f %%); wavelength "
-              "%.4f m (theory %.4f, %+.1f %%); %zu fluid particles\n", waves.size(), h1, kWave.height,
-              100 * (h1 / kWave.height - 1), L_measured, L, 100 * (L_measured / L - 1), sum.n_fluid);
-  EXPECT_NEAR(L_measured / L, 1.0, 0.05);      // within 5 % of the dispersion relation
+  std::printf(
+      "[flume generation] G1 (1 L): %zu waves, mean height %.4f m (target %.3f, %+.1f %%); wavelength "
+      "%.4f m (theory %.4f, %+.1f %%); %zu fluid particles\n",
+      waves.size(), h1, kWave.height, 100 * (h1 / kWave.height - 1), L_measured, L, 100 * (L_measured / L - 1),
+      sum.n_fluid);
+  EXPECT_NEAR(L_measured / L, 1.0, 0.05);  // within 5 % of the dispersion relation
   // The first fully developed waves at 1 L within 10 % of the target. Met with the walls'
   // pressure-following repulsion and no density filter (cases/flume.toml); with DESIGN.md §2's still-water
   // factor and the Shepard filter they were 24 % low (notes/flume_decay.md §8).
@@ -95,13 +97,20 @@ TEST(Flume, GenerationWavelengthAndHeightAtThePaddle) {
   EXPECT_NEAR(2 * near.amplitude / kWave.height, 1.0, 0.10);
 }
 
-// Absorption, shortened: H/5 (the comparison needs no finer), the wall at 1.5 L, so that a wave re-reflected by a paddle that does not absorb
-// comes back in phase (round trip 3 L); gauge WALL L/2 in front of the wall. Round trip 5 s.
+// Absorption, shortened: H/5 (the comparison needs no finer), the wall at 1.5 L, so that a wave re-reflected by a
+// paddle that does not absorb comes back in phase (round trip 3 L); gauge WALL L/2 in front of the wall. Round trip
+// 5 s.
 const double kShortWall = 1.5 * linear_wave(0.10, 1.3, 0.326, 9.81).length;
 std::vector<std::string> short_flume(bool absorption) {
   const double L = kWave.length;
-  return {"resolution.dx=0.02", points(kShortWall), gauge(0, 0.5 * L), gauge(1, 0.75 * L), gauge(2, L), gauge(3, kShortWall - 0.5 * L),
-          std::string("wavemaker.absorption=") + (absorption ? "true" : "false"), "time.end=14",
+  return {"resolution.dx=0.02",
+          points(kShortWall),
+          gauge(0, 0.5 * L),
+          gauge(1, 0.75 * L),
+          gauge(2, L),
+          gauge(3, kShortWall - 0.5 * L),
+          std::string("wavemaker.absorption=") + (absorption ? "true" : "false"),
+          "time.end=14",
           "output.snapshot_interval=4"};
 }
 
@@ -114,8 +123,8 @@ TEST(Flume, AbsorptionOnRun) { absorption_run(true); }
 TEST(Flume, AbsorptionOffRun) { absorption_run(false); }
 
 struct AbsorptionFigures {
-  std::vector<Wave> waves;  // at WALL
-  double early = 0, late = 0;  // mean heights over [6, 10] s and [10, 14] s
+  std::vector<Wave> waves;                             // at WALL
+  double early = 0, late = 0;                          // mean heights over [6, 10] s and [10, 14] s
   double paddle_mean_early = 0, paddle_mean_late = 0;  // mean paddle position over the same windows
 };
 AbsorptionFigures figures(const std::string& name) {
@@ -138,13 +147,15 @@ TEST(Flume, AbsorptionKeepsTheWaveInFrontOfTheWallSteady) {
   const AbsorptionFigures on = figures("flume_absorption_on"), off = figures("flume_absorption_off");
   ASSERT_GE(on.waves.size(), 6u);
   ASSERT_GE(off.waves.size(), 6u);
-  std::printf("[flume absorption] height at WALL: on %.4f → %.4f m (%+.1f %%), off %.4f → %.4f m (%+.1f %%); "
-              "paddle mean position on %.4f → %.4f m (stroke %.4f)\n", on.early, on.late,
-              100 * (on.late / on.early - 1), off.early, off.late, 100 * (off.late / off.early - 1),
-              on.paddle_mean_early, on.paddle_mean_late, kWave.stroke);
+  std::printf(
+      "[flume absorption] height at WALL: on %.4f → %.4f m (%+.1f %%), off %.4f → %.4f m (%+.1f %%); "
+      "paddle mean position on %.4f → %.4f m (stroke %.4f)\n",
+      on.early, on.late, 100 * (on.late / on.early - 1), off.early, off.late, 100 * (off.late / off.early - 1),
+      on.paddle_mean_early, on.paddle_mean_late, kWave.stroke);
   // With absorption every wave from 6 s on is within ±15 % of their mean (from wave 6 on).
   std::vector<double> h;
-  for (const Wave& w : on.waves) if (w.t_start >= 6.0) h.push_back(w.height);
+  for (const Wave& w : on.waves)
+    if (w.t_start >= 6.0) h.push_back(w.height);
   double mean = 0;
   for (double x : h) mean += x / h.size();
   for (double x : h) EXPECT_NEAR(x / mean, 1.0, 0.15);

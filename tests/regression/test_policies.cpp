@@ -22,8 +22,7 @@ void expect_short_dam_break_runs(const std::vector<std::string>& sets) {
   all.insert(all.end(), sets.begin(), sets.end());
   const Case c = shipped_case("dam_break", all);
   // A directory of the test's own: ctest -j2 runs the tests of this file side by side.
-  const std::string name =
-      std::string("policies_") + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string name = std::string("policies_") + ::testing::UnitTest::GetInstance()->current_test_info()->name();
   const RunSummary s = run_quiet(c, name, 1, 200);
   ASSERT_EQ(s.clock.step, 200u);
   const Csv d = read_csv(std::string(WAVESPH_TEST_OUTPUT) + "/" + name + "/series/diagnostics.csv");
@@ -43,11 +42,10 @@ TEST(Policies, EveryCombinationRuns) {
         for (const char* xsph : {"false", "true"}) {
           for (const char* kgc : {"false", "true"}) {
             SCOPED_TRACE(fmt::format("{}_{}_{}_xsph={}_kgc={}", kernel, visc, integ, xsph, kgc));
-            expect_short_dam_break_runs({fmt::format("numerics.kernel={}", kernel),
-                                         fmt::format("numerics.viscosity={}", visc),
-                                         fmt::format("numerics.integrator={}", integ),
-                                         fmt::format("numerics.xsph={}", xsph),
-                                         fmt::format("numerics.kernel_gradient_correction={}", kgc)});
+            expect_short_dam_break_runs(
+                {fmt::format("numerics.kernel={}", kernel), fmt::format("numerics.viscosity={}", visc),
+                 fmt::format("numerics.integrator={}", integ), fmt::format("numerics.xsph={}", xsph),
+                 fmt::format("numerics.kernel_gradient_correction={}", kgc)});
           }
         }
       }
@@ -61,8 +59,9 @@ TEST(Policies, DensityDiffusionRunsWithEveryKernelAndViscosity) {
   for (std::string_view kernel : kKernelNames) {
     for (std::string_view visc : kViscosityNames) {
       SCOPED_TRACE(fmt::format("{}_{}_delta", kernel, visc));
-      expect_short_dam_break_runs({fmt::format("numerics.kernel={}", kernel), fmt::format("numerics.viscosity={}", visc),
-                                   "numerics.density_diffusion=0.1", "numerics.filter.type=none"});
+      expect_short_dam_break_runs({fmt::format("numerics.kernel={}", kernel),
+                                   fmt::format("numerics.viscosity={}", visc), "numerics.density_diffusion=0.1",
+                                   "numerics.filter.type=none"});
     }
   }
   SCOPED_TRACE("verlet_xsph_kgc_delta_antuono");

@@ -22,7 +22,7 @@ namespace {
 using namespace wavesph::testing;
 
 constexpr std::uint64_t kHalf = 150;  // N [steps]
-constexpr std::size_t kSeries = 7;    // diagnostics, events, gauges, pressure probes, paddle, caisson force and pressure
+constexpr std::size_t kSeries = 7;  // diagnostics, events, gauges, pressure probes, paddle, caisson force and pressure
 
 // The breakwater demo at dx = 0.03 m: 848 particles, a few hundred steps in a second on one thread; a
 // snapshot every 0.01 s, a pressure probe on the caisson's face; and `more`.
@@ -117,9 +117,9 @@ TEST(RestartVerlet, HalfAndResumeGiveTheSameBitsAsOneRun) {
 
 TEST(RestartSchedule, WallClockIntervalAndNoSimulatedInterval) {
   // interval = 0: none by simulated time; wall_interval tiny: one after every step; keep 1000 keeps all.
-  const Case c = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml",
-                           {"resolution.dx=0.03", "checkpoint.interval=0", "checkpoint.wall_interval=1e-9",
-                            "checkpoint.keep=1000"});
+  const Case c = load_case(
+      std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml",
+      {"resolution.dx=0.03", "checkpoint.interval=0", "checkpoint.wall_interval=1e-9", "checkpoint.keep=1000"});
   run_quiet(c, "restart_wall", 1, 12);
   EXPECT_EQ(list_checkpoints(out("restart_wall")).size(), 12u);
   const Case only_end = load_case(std::string(WAVESPH_SOURCE_DIR) + "/cases/breakwater/demo.toml",
@@ -138,7 +138,7 @@ TEST(RestartCounts, ParticlesTheFirstSortRemovesAreCountedAtTheFirstStep) {
   Scene scene = build_scene(c);
   Particles& s = scene.particles;
   const std::size_t n = s.size();
-  s.push(Kind::kFluid, 3.0, scene.grid.z_hi + 0.1, 0.9, 1000.0);  // over the top
+  s.push(Kind::kFluid, 3.0, scene.grid.z_hi + 0.1, 0.9, 1000.0);     // over the top
   s.push(Kind::kFluid, scene.grid.x_sink + 0.01, 0.6, 0.9, 1000.0);  // in the lee
   auto stepper = make_wcsph_solver(std::move(scene.particles), scene.sph, scene.grid, scene.piston);
   EXPECT_EQ(stepper->particles().size(), n);

@@ -77,7 +77,6 @@ void check_kinetic_energy_decays(const StillTankRun& r) {
   EXPECT_LT(late, mid);
 }
 
-
 // Hydrostatic pressure within 2 % of ρgd away from the walls and the surface.
 // The case has the kernel gradient correction on (numerics.kernel_gradient_correction): with the plain
 // gradient the operator's moment −Σ V_b z_ab² F_ab is about 0.965 on the arrangement the tank settles to,
@@ -116,8 +115,8 @@ void check_pressure_is_hydrostatic(const StillTankRun& r, double tolerance) {
     const double err = sum_err / n / (rho0 * g * d);
     worst = std::max(worst, std::abs(err));
     worst_local = std::max(worst_local, std::abs(sum_err / sum_ref));
-    EXPECT_LT(std::abs(err), tolerance) << "z in [" << z_lo << ", " << z_lo + dx << "): P − ρg(d + dx/2 − z) = "
-                                   << sum_err / n << " Pa";
+    EXPECT_LT(std::abs(err), tolerance) << "z in [" << z_lo << ", " << z_lo + dx
+                                        << "): P − ρg(d + dx/2 − z) = " << sum_err / n << " Pa";
   }
   std::printf("[still tank] largest pressure error: %.2f %% of rho*g*d (%.2f %% of the local rho*g*(d - z'))\n",
               100 * worst, 100 * worst_local);
@@ -137,8 +136,10 @@ TEST(StillTank, HydrostaticNoParticleThroughAWallKineticEnergyDecays) {
 // 2.4 % by 10 s, notes/flume_decay.md §11.)
 void check_dummy_tank(const char* type) {
   const std::string name = std::string("still_tank_") + type;
-  const StillTankRun r(name, {std::string("geometry.wall[0].type=\"") + type + "\"", "resolution.dx=0.02",
-                              "time.end=4", "output.snapshot_interval=1"}, 4.0);
+  const StillTankRun r(name,
+                       {std::string("geometry.wall[0].type=\"") + type + "\"", "resolution.dx=0.02", "time.end=4",
+                        "output.snapshot_interval=1"},
+                       4.0);
   check_no_particle_through_a_wall(r);
   check_pressure_is_hydrostatic(r, 0.02);
 }
@@ -151,8 +152,9 @@ TEST(StillTank, DummyNoSlipWallsHydrostaticNoParticleThroughAWall) { check_dummy
 // issue's 10 s: hydrostatic within 1 % of ρgd (the acceptance of a wall type for the wave flume) and no
 // particle through a wall.
 TEST(StillTank, WavesPresetHydrostaticWithinOnePercentOver10s) {
-  const StillTankRun r("still_tank_waves", {"numerics.preset=\"waves\"", "resolution.dx=0.02", "time.end=10",
-                                            "output.snapshot_interval=2"}, 10.0);
+  const StillTankRun r("still_tank_waves",
+                       {"numerics.preset=\"waves\"", "resolution.dx=0.02", "time.end=10", "output.snapshot_interval=2"},
+                       10.0);
   ASSERT_EQ(r.c.sph.kernel, "wendland_c2");
   ASSERT_EQ(r.c.walls.at(0).type, 1);  // dummy_free_slip
   check_no_particle_through_a_wall(r);
