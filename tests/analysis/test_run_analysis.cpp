@@ -328,7 +328,7 @@ TEST(AnalyzeRun, FormulasAndRegimeBesideTheMaximaWithABreakwater) {
   const RunAnalysis r = analyze_run(dir, {});
   ASSERT_TRUE(r.breakwater && r.section && r.formulas);
   // The same numbers as the formulas for case 8 with H_D = H (physics/breakwater_formulas.hpp; its tests
-  // check them against the worked example).
+  // check them against the hand-worked example).
   const BreakwaterAssessment a = assess_breakwater(*r.section, 0.12, 1.3, 1.0, BermWidth::kEquivalent, 1000, 9.81);
   EXPECT_EQ(r.formulas->regime_target, regime_name(a.proverbs.regime));
   EXPECT_DOUBLE_EQ(r.formulas->goda_F, a.goda.F);

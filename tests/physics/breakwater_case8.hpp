@@ -7,7 +7,7 @@ namespace wavesph {
 
 // Still-water depth 0.326 m in front of the mound, mound crest at z = 0.181 m (d = h′ = 0.326 − 0.181),
 // caisson crest at z = 0.566 m (h_c = 0.566 − 0.326), berm 0.20 m, seaward slope from x = 3.62 m to 4.14 m.
-// The rounded decimals, so that thresholds like η* = h_c fall where the tests put them.
+// The hand-worked example's rounded decimals, so that thresholds like η* = h_c fall where the tests put them.
 inline BreakwaterSection case8_section() {
   return {.h = 0.326,
           .d = 0.145,

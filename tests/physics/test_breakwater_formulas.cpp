@@ -20,7 +20,7 @@ constexpr double g = 9.81;
 constexpr double rho = 1000;
 
 TEST(BreakwaterFormulas, WorkedCase8) {
-  // H = 0.12 m, T = 1.3 s, design height 1.8·H. Tolerances: half a unit in the last digit.
+  // H = 0.12 m, T = 1.3 s, design height 1.8·H. Tolerances: half a unit in the last digit of the hand-worked example.
   const BreakwaterAssessment a = assess_breakwater(case8_section(), 0.12, 1.3, 1.8, BermWidth::kEquivalent, rho, g);
   EXPECT_NEAR(a.wave.H_D, 0.216, 1e-15);
   EXPECT_NEAR(a.wave.wave.length, 2.0232, 5e-5);

@@ -63,12 +63,12 @@ void check_still_water(const std::string& name, const std::string& preset) {
   const double f_hs = 0.5 * kRho * kG * (kDepth - berm) * (kDepth - berm);  // 103.1 N/m (100.5 on the lattice)
   const Csv force = read_csv(dir + "/series/caisson_force.csv");
   const double f_cv = mean_over(force, "force_cv", t_from), f_wall = mean_over(force, "force_wall", t_from);
-  EXPECT_NEAR(f_cv, f_hs, 0.02 * f_hs) << "control-volume integrator (the issue's 2 %)";
-  EXPECT_NEAR(f_wall, f_hs, 0.05 * f_hs) << "wall-particle reaction (the issue's 5 %)";
+  EXPECT_NEAR(f_cv, f_hs, 0.02 * f_hs) << "control-volume integrator (required: 2 %)";
+  EXPECT_NEAR(f_wall, f_hs, 0.05 * f_hs) << "wall-particle reaction (required: 5 %)";
 
   // The profile: each element against ρg(d − z′), z′ = z − dx/2 (the water column filled to the level d
   // stands half a spacing higher: physics/caisson_force.hpp), within 3 % of the pressure at the face's
-  // foot (the 3 %). Elements whose control volume reaches above the still-water level are left
+  // foot (required: 3 %). Elements whose control volume reaches above the still-water level are left
   // out: their volume is only partly wet.
   const Csv prof = read_csv(dir + "/series/caisson_pressure.csv");
   const double p_foot = kRho * kG * (kDepth - berm);

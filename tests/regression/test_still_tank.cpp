@@ -149,7 +149,7 @@ TEST(StillTank, DummyNoSlipWallsHydrostaticNoParticleThroughAWall) { check_dummy
 
 // The waves preset (numerics.preset = "waves": dummy free-slip walls, Wendland C2 at h/dx = 1.7, density
 // diffusion δ = 0.1; the tank's own artificial viscosity and kernel correction kept) at dx = 0.02 m for the
-// issue's 10 s: hydrostatic within 1 % of ρgd (the acceptance of a wall type for the wave flume) and no
+// 10 s: hydrostatic within 1 % of ρgd (what a wall type for the wave flume must hold) and no
 // particle through a wall.
 TEST(StillTank, WavesPresetHydrostaticWithinOnePercentOver10s) {
   const StillTankRun r("still_tank_waves",
