@@ -23,9 +23,7 @@
 #include "io/plots.hpp"
 #include "io/run_report.hpp"
 #include "io/sweep_report.hpp"
-#include "physics/kernel_correction.hpp"
 #include "run/check_report.hpp"
-#include "run/progress.hpp"
 #include "run/run.hpp"
 
 namespace wavesph {
