@@ -143,16 +143,7 @@ int cmd_analyze(const std::vector<std::string>& dirs, const std::string& out, do
   opt.t_from = t_from;
   std::vector<RunAnalysis> runs;
   for (const std::string& d : dirs) runs.push_back(analyze_run(d, opt));  // every run read before any report
-  if (runs.size() > 1) {
-    for (const RunAnalysis& r : runs) {
-      if (!r.has_force) {
-        throw InputError(
-            fmt::format("{}: no caisson force series: a sweep of several runs compares their force "
-                        "maxima (analyze it alone)",
-                        r.dir));
-      }
-    }
-  }
+  if (runs.size() > 1) check_sweep_runs(runs);                            // before any report is written
   for (const RunAnalysis& r : runs) {
     for (const std::string& w : r.warnings) std::fprintf(stderr, "wavesph: warning: %s\n", one_line(w).c_str());
     write_run_report(r);

@@ -6,8 +6,6 @@
 
 namespace wavesph {
 
-namespace {}  // namespace
-
 double pc_predict(Particles& s, double dt, Advection u) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(s.size());
   const double half = 0.5 * dt;

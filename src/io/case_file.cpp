@@ -1,7 +1,6 @@
 #include "io/case_file.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -397,61 +396,46 @@ void read_wavemaker(TomlSection sec, Case& c) {
   c.wavemaker = w;
 }
 
-// The walls' bounding box: x_lo, z_lo, x_hi, z_hi [m].
-std::array<double, 4> walls_box(const Case& c) {
-  std::array<double, 4> box{1e300, 1e300, -1e300, -1e300};
-  for (const WallSpec& w : c.walls) {
-    for (const Point& p : w.points) {
-      box[0] = std::min(box[0], p[0]);
-      box[1] = std::min(box[1], p[1]);
-      box[2] = std::max(box[2], p[0]);
-      box[3] = std::max(box[3], p[1]);
+// Each entry of an array of gauges or probes: its name (a CSV column: given, or `prefix` and its number;
+// unique among its kind), then its position by `read_position`.
+template <class Spec, class ReadPosition>
+void read_probes(std::vector<TomlSection> secs, std::vector<Spec>& specs, const char* prefix, const char* kind,
+                 ReadPosition read_position) {
+  for (TomlSection& sec : secs) {
+    Spec spec;
+    spec.where = sec.where();
+    spec.name = sec.text("name", fmt::format("{}{}", prefix, specs.size() + 1));
+    sec.check(!spec.name.empty() && spec.name.find_first_of(",\"\n") == std::string::npos, "name",
+              "must be a non-empty name without commas or quotes (it is a CSV column)");
+    for (const Spec& other : specs) {
+      sec.check(other.name != spec.name, "name",
+                fmt::format("'{}' is already the name of another {}", spec.name, kind));
     }
+    read_position(sec, spec);
+    sec.finish();
+    specs.push_back(std::move(spec));
   }
-  return box;
-}
-
-// The name of the k-th probe of a kind (a CSV column): given, or the prefix and k + 1; unique among `taken`.
-template <class Spec>
-std::string probe_name(TomlSection& sec, const std::vector<Spec>& taken, const char* prefix, const char* kind) {
-  std::string name = sec.text("name", fmt::format("{}{}", prefix, taken.size() + 1));
-  sec.check(!name.empty() && name.find_first_of(",\"\n") == std::string::npos, "name",
-            "must be a non-empty name without commas or quotes (it is a CSV column)");
-  for (const Spec& other : taken) {
-    sec.check(other.name != name, "name", fmt::format("'{}' is already the name of another {}", name, kind));
-  }
-  return name;
 }
 
 void read_gauges(std::vector<TomlSection> secs, Case& c) {
-  const std::array<double, 4> box = walls_box(c);
-  for (TomlSection& g : secs) {
-    GaugeSpec spec;
-    spec.where = g.where();
-    spec.name = probe_name(g, c.gauges, "G", "gauge");
+  const Box box = walls_box(c);
+  read_probes(std::move(secs), c.gauges, "G", "gauge", [&](TomlSection& g, GaugeSpec& spec) {
     spec.x = g.real("x");
-    g.check(spec.x > box[0] && spec.x < box[2], "x",
-            fmt::format("{} m is outside the walls ({} to {} m)", spec.x, box[0], box[2]));
-    g.finish();
-    c.gauges.push_back(std::move(spec));
-  }
+    g.check(spec.x > box.x_lo && spec.x < box.x_hi, "x",
+            fmt::format("{} m is outside the walls ({} to {} m)", spec.x, box.x_lo, box.x_hi));
+  });
 }
 
 void read_pressure_probes(std::vector<TomlSection> secs, Case& c) {
-  const std::array<double, 4> box = walls_box(c);
-  for (TomlSection& g : secs) {
-    PressureProbeSpec spec;
-    spec.where = g.where();
-    spec.name = probe_name(g, c.pressure_probes, "P", "pressure probe");
+  const Box box = walls_box(c);
+  read_probes(std::move(secs), c.pressure_probes, "P", "pressure probe", [&](TomlSection& g, PressureProbeSpec& spec) {
     spec.x = g.real("x");
-    g.check(spec.x >= box[0] && spec.x <= box[2], "x",
-            fmt::format("{} m is outside the walls ({} to {} m)", spec.x, box[0], box[2]));
+    g.check(spec.x >= box.x_lo && spec.x <= box.x_hi, "x",
+            fmt::format("{} m is outside the walls ({} to {} m)", spec.x, box.x_lo, box.x_hi));
     spec.z = g.real("z");
-    g.check(spec.z >= box[1] && spec.z <= box[3], "z",
-            fmt::format("{} m is outside the walls ({} to {} m)", spec.z, box[1], box[3]));
-    g.finish();
-    c.pressure_probes.push_back(std::move(spec));
-  }
+    g.check(spec.z >= box.z_lo && spec.z <= box.z_hi, "z",
+            fmt::format("{} m is outside the walls ({} to {} m)", spec.z, box.z_lo, box.z_hi));
+  });
 }
 
 void read_time(TomlSection sec, Case& c) {
@@ -533,15 +517,13 @@ Case parse_case(const std::string& text, const std::string& file, const std::vec
 
 double FluidSpec::top() const {
   switch (shape) {
-    case Shape::kRectangle:
-      return max[1];
+    case Shape::kRectangle: return max[1];
     case Shape::kPolygon: {
       double z = -1e300;
       for (const Point& p : points) z = std::max(z, p[1]);
       return z;
     }
-    case Shape::kBelowLevel:
-      return level;
+    case Shape::kBelowLevel: return level;
   }
   return 0;
 }

@@ -37,16 +37,6 @@ bool inside_polygon(const std::vector<Point>& poly, const Point& p) {
   return in;
 }
 
-struct Box {
-  double x_lo = 1e300, z_lo = 1e300, x_hi = -1e300, z_hi = -1e300;
-  void add(const Point& p) {
-    x_lo = std::min(x_lo, p[0]);
-    z_lo = std::min(z_lo, p[1]);
-    x_hi = std::max(x_hi, p[0]);
-    z_hi = std::max(z_hi, p[1]);
-  }
-};
-
 // The box of a fluid region; a below_level region's is the walls' box below its level.
 Box region_box(const FluidSpec& f, const Box& walls) {
   Box b;
@@ -87,15 +77,6 @@ std::optional<double> available_memory() {
 int dummy_layers(const WallSpec& w, double dx, double h) {
   if (w.layers > 0) return w.layers;
   return 1 + static_cast<int>(std::floor((2.0 * h - 0.5 * dx) / dx + 1e-9));
-}
-
-// The box of all wall points.
-Box walls_box(const Case& c) {
-  Box b;
-  for (const WallSpec& w : c.walls) {
-    for (const Point& p : w.points) b.add(p);
-  }
-  return b;
 }
 
 }  // namespace
@@ -533,6 +514,14 @@ void add_breakwater(const BreakwaterSpec& b, const std::vector<WallSpec>& walls,
 }
 
 }  // namespace
+
+Box walls_box(const Case& c) {
+  Box b;
+  for (const WallSpec& w : c.walls) {
+    for (const Point& p : w.points) b.add(p);
+  }
+  return b;
+}
 
 std::vector<WallSpec> breakwater_walls(const BreakwaterSpec& b) {
   std::vector<WallSpec> walls;

@@ -4,6 +4,8 @@
 // are InputErrors naming the table they come from.
 #pragma once
 
+#include <algorithm>
+
 #include <cstddef>
 #include <optional>
 
@@ -31,6 +33,20 @@ struct Scene {
 };
 
 Scene build_scene(const Case& c);
+
+// An axis-aligned box [m], empty until a point is added.
+struct Box {
+  double x_lo = 1e300, z_lo = 1e300, x_hi = -1e300, z_hi = -1e300;
+  void add(const Point& p) {
+    x_lo = std::min(x_lo, p[0]);
+    z_lo = std::min(z_lo, p[1]);
+    x_hi = std::max(x_hi, p[0]);
+    z_hi = std::max(z_hi, p[1]);
+  }
+};
+
+// The box of all the case's wall points.
+Box walls_box(const Case& c);
 
 // The walls of a composite breakwater, named "mound" and "caisson", of its wall type: the mound up the
 // slope from the toe and along the berm to the face (fluid above, on the left going +x); the caisson up

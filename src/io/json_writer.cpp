@@ -56,18 +56,10 @@ JsonWriter& JsonWriter::string(std::string_view v) {
   out_ += '"';
   for (const char c : v) {
     switch (c) {
-      case '"':
-        out_ += "\\\"";
-        break;
-      case '\\':
-        out_ += "\\\\";
-        break;
-      case '\n':
-        out_ += "\\n";
-        break;
-      case '\t':
-        out_ += "\\t";
-        break;
+      case '"': out_ += "\\\""; break;
+      case '\\': out_ += "\\\\"; break;
+      case '\n': out_ += "\\n"; break;
+      case '\t': out_ += "\\t"; break;
       default:
         if (static_cast<unsigned char>(c) < 0x20)
           out_ += fmt::format("\\u{:04x}", static_cast<unsigned>(c));

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "core/error.hpp"
 #include "io/json_writer.hpp"
 #include "io/report_text.hpp"
 
@@ -83,6 +84,16 @@ std::string default_sweep_dir(const std::string& first_run_dir) {
   fs::path p = fs::absolute(fs::path(first_run_dir)).lexically_normal();
   if (!p.has_filename()) p = p.parent_path();  // a trailing '/'
   return (p.parent_path() / "sweep_report").string();
+}
+
+void check_sweep_runs(const std::vector<RunAnalysis>& runs) {
+  for (const RunAnalysis& r : runs) {
+    if (!r.has_force) {
+      throw InputError(fmt::format(
+          "{}: no caisson force series: a sweep of several runs compares their force maxima (analyze it alone)",
+          r.dir));
+    }
+  }
 }
 
 void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string& out_dir) {

@@ -14,7 +14,10 @@
 
 namespace wavesph {
 
-// OUT/… (above) for several runs.
+// InputError naming the first run a sweep cannot take: one without a caisson force series (a sweep
+// compares the force maxima).
+void check_sweep_runs(const std::vector<RunAnalysis>& runs);
+// OUT/… (above) for several runs that check_sweep_runs accepts.
 void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string& out_dir);
 // The default sweep directory: sweep_report/ beside the first run directory.
 std::string default_sweep_dir(const std::string& first_run_dir);

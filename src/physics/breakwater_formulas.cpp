@@ -93,14 +93,10 @@ GodaTakahashi goda_takahashi(const BreakwaterSection& s, const DesignWave& w, do
 
 std::string_view regime_name(Regime r) {
   switch (r) {
-    case Regime::kQuasiStanding:
-      return "quasi-standing";
-    case Regime::kSlightlyBreaking:
-      return "slightly-breaking";
-    case Regime::kImpact:
-      return "impact";
-    case Regime::kBroken:
-      return "broken";
+    case Regime::kQuasiStanding: return "quasi-standing";
+    case Regime::kSlightlyBreaking: return "slightly-breaking";
+    case Regime::kImpact: return "impact";
+    case Regime::kBroken: return "broken";
   }
   return "?";
 }
