@@ -75,33 +75,52 @@ def upcrossing_heights(eta):
     return np.array([e[a + 1:b + 1].max() - e[a + 1:b + 1].min() for a, b in zip(up[:-1], up[1:])])
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run")
-    ap.add_argument("--plot")
-    a = ap.parse_args()
-    case, w = read_run_wave(a.run)
-    H, T, d, ramp, omega, k, L, cg = w.H, w.T, w.d, w.ramp, w.omega, w.k, w.L, w.cg
-    x_wall = max(p[0] for w in case["geometry"]["wall"] for p in w["points"])
-    g = np.genfromtxt(os.path.join(a.run, "series", "gauges.csv"), delimiter=",", names=True)
-    p = np.genfromtxt(os.path.join(a.run, "series", "paddle.csv"), delimiter=",", names=True)
+def first_harmonic_height(t, eta, omega):
+    """2|a1|: twice the amplitude of the least-squares fit a0 + a1 e^{iωt} of eta(t) [m]."""
+    a = np.column_stack([np.ones(len(t)), np.cos(omega * t), np.sin(omega * t)])
+    c = np.linalg.lstsq(a, eta, rcond=None)[0]
+    return 2 * np.hypot(c[1], c[2])
+
+
+def heights_against_linear(run):
+    """The run's wave and, per gauge with at least 1.5 periods in its window, (name, x/L, window, mean
+    zero-upcrossing height of the run, of linear theory for the run's paddle motion, first-harmonic height
+    of the run, of linear theory) [m]. The zero-upcrossing height takes the crests' and troughs' noise
+    with it; the first harmonic does not."""
+    case, w = read_run_wave(run)
+    x_wall = max(p[0] for wall in case["geometry"]["wall"] for p in wall["points"])
+    g = np.genfromtxt(os.path.join(run, "series", "gauges.csv"), delimiter=",", names=True)
+    p = np.genfromtxt(os.path.join(run, "series", "paddle.csv"), delimiter=",", names=True)
     names = [gg["name"] for gg in case["gauge"]]
     xs = np.array([gg["x"] for gg in case["gauge"]])
-    t_lin, eta_lin = linear_gauges(p["t"], p["position"], T, d, xs)
-    print(f"run {a.run}: H = {H} m, T = {T} s, d = {d} m, L = {L:.4f} m, C_g = {cg:.3f} m/s")
-    print("  gauge   x/L   window [s]      H SPH    H linear  SPH/linear")
+    t_lin, eta_lin = linear_gauges(p["t"], p["position"], w.T, w.d, xs)
     rows = []
     for j, (n, x) in enumerate(zip(names, xs)):
-        t0, t1 = ramp + x / cg, min(g["t"][-1], (2 * x_wall - x) / cg - 0.3)
-        if t1 - t0 < 1.5 * T:
+        t0, t1 = w.ramp + x / w.cg, min(g["t"][-1], (2 * x_wall - x) / w.cg - 0.3)
+        if t1 - t0 < 1.5 * w.T:
             continue
         m = (g["t"] >= t0) & (g["t"] <= t1) & np.isfinite(g[n])
         ml = (t_lin >= t0) & (t_lin <= t1)
         hs, hl = upcrossing_heights(g[n][m]), upcrossing_heights(eta_lin[j][ml])
         if len(hs) == 0 or len(hl) == 0:
             continue
-        rows.append((x / L, hs.mean() / hl.mean()))
-        print(f"  {n:6s} {x / L:5.2f}  [{t0:5.2f}, {t1:5.2f}]  {hs.mean():.4f}   {hl.mean():.4f}    {hs.mean() / hl.mean():.3f}")
+        rows.append((n, x / w.L, (t0, t1), hs.mean(), hl.mean(), first_harmonic_height(g["t"][m], g[n][m], w.omega),
+                     first_harmonic_height(t_lin[ml], eta_lin[j][ml], w.omega)))
+    return w, rows
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run")
+    ap.add_argument("--plot")
+    a = ap.parse_args()
+    w, heights = heights_against_linear(a.run)
+    print(f"run {a.run}: H = {w.H} m, T = {w.T} s, d = {w.d} m, L = {w.L:.4f} m, C_g = {w.cg:.3f} m/s")
+    print("  gauge   x/L   window [s]      H SPH    H linear  SPH/linear  first harmonic SPH/linear")
+    rows = []
+    for n, x_l, (t0, t1), hs, hl, a1s, a1l in heights:
+        rows.append((x_l, hs / hl))
+        print(f"  {n:6s} {x_l:5.2f}  [{t0:5.2f}, {t1:5.2f}]  {hs:.4f}   {hl:.4f}    {hs / hl:.3f}       {a1s / a1l:.3f}")
     if a.plot and rows:
         import matplotlib
         matplotlib.use("Agg")

@@ -3,22 +3,40 @@
 and its error against reference data, and the Pareto front drawn: "fast and accurate" is decided here,
 and a faster default must not be less accurate on it (notes/performance.md).
 
-Each case over three resolutions × integrator (predictor–corrector, the shipped one; Verlet with one force
-evaluation a step) × CFL (0.2, the shipped one; 0.3):
-- the dam break (cases/dam_break.toml, to T = t√(2g/a) = 3.4) at a/20, a/30, a/40 (the shipped one); errors
-  as scripts/dam_break_figures.py measures them: the largest |relative error| of the surge front against
-  Martin & Moyce (1952) from T = 2 (first panel), and of the column height (second);
-- the still tank (cases/still_tank.toml, 2 s) at dx = 20, 10 (the shipped one) and 6.7 mm; the error as
-  tests/regression/test_still_tank.cpp measures it: the largest |P − ρg(d + dx/2 − z)| over layers dx thick
-  in the middle of the tank, in % of ρgd (first panel).
-The wall time is the run's own (log.txt, the time loop with its output), on the threads given.
+The knobs: the integrator (predictor–corrector, the shipped one; Verlet with one force evaluation a
+step), the CFL number (0.2, shipped; 0.3), the sound-speed coefficient c_s of c0 = c_s·√(g d) (16,
+shipped; 10) and the kernel (quadratic, shipped; Wendland C2 at the same h). Each case runs over three
+resolutions with the shipped knobs; the dam break and the still tank also with integrator × CFL at every
+resolution, and every case with each other knob changed alone at one resolution (its `knobs at`):
+- the dam break (cases/dam_break.toml, to T = t√(2g/a) = 3.4) at a/20, a/30, a/40 (the shipped one; knobs
+  at a/40); errors as scripts/dam_break_figures.py measures them: the largest |relative error| of the surge
+  front against Martin & Moyce (1952) from T = 2 (first panel), and of the column height (second);
+- the still tank (cases/still_tank.toml, 2 s) at dx = 20, 10 (the shipped one; knobs at 10) and 6.7 mm; the
+  error as tests/regression/test_still_tank.cpp measures it: the largest |P − ρg(d + dx/2 − z)| over layers
+  dx thick in the middle of the tank, in % of ρgd;
+- the flume (cases/flume.toml to 8.5 s: three waves at G1 before the far wall's reflection returns) at
+  dx = 20, 16.7 (knobs) and 12.5 mm (the case ships 8.3 mm); the error |H/H_lin − 1| at G1 (1 L), H the
+  mean zero-upcrossing height from the first fully developed wave on, H_lin linear theory's for the run's
+  own paddle motion (scripts/flume_linear_reference.py) (first panel; it counts the surface's noise as
+  height), and the same of the first-harmonic height 2|a1| (second);
+- case 8 at CI size (cases/breakwater/demo.toml, 8 s, analyzed from 2 s) at dx = 16.7, 12.5 (the
+  demonstration's; knobs) and 8.3 mm: the error |F1 − F1_ref|/F1_ref of the mean per-wave caisson force
+  F1, F1_ref the finest run's (8.3 mm, shipped knobs).
+The wall time is the run's own (log.txt, the time loop with its output), on the threads given. A run that
+fails is in the CSV with its reason (status) and no error, and is left out of the plot.
 
-Writes OUT/runtime_error.csv (error_pct: the first panel's error, second_error_pct the second's) and, with --notes, notes/runtime_error.csv and notes/runtime_error.png.
+Writes OUT/runtime_error.csv (error_pct: the first panel's error, second_error_pct the second's) and, with
+--notes, notes/runtime_error.csv and notes/runtime_error.png. --cases picks some of the cases (all by
+default; the flume takes about 15 minutes on 2 cores, case 8 about 10, the others 5).
 
-Usage: scripts/runtime_error.py [OUT=runs/runtime_error] [--threads N=2] [--notes]"""
+With --reuse a finished run already in OUT is kept (an interrupted call resumes; a new measure is computed
+from the runs of the last call); its wall time is the one it was run with.
+
+Usage: scripts/runtime_error.py [OUT=runs/runtime_error] [--threads N=2] [--cases dam_break,...] [--reuse] [--notes]"""
 import argparse
 import csv
 import glob
+import json
 import os
 import subprocess
 import sys
@@ -35,29 +53,74 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 from dam_break_figures import relative_errors, run_cost  # noqa: E402
+from flume_linear_reference import heights_against_linear  # noqa: E402
 from plot_run import DATA, dam_break_geometry, dam_break_series, read_csv  # noqa: E402
 
 A = 0.05715  # the dam break's a [m]
 END = 0.1835  # T = 3.4 [s]
-INTEGRATORS = ("predictor_corrector", "verlet")
-CFLS = (0.2, 0.3)
-FIELDS = ["case", "resolution", "integrator", "cfl", "fluid_particles", "steps", "wall_s", "threads",
-          "error_pct", "second_error_pct", "shipped"]
+SHIPPED = {"integrator": "predictor_corrector", "cfl": 0.2, "sound_speed_coefficient": 16.0, "kernel": "quadratic"}
+KEYS = {"integrator": "numerics.integrator", "cfl": "numerics.cfl",
+        "sound_speed_coefficient": "fluid.sound_speed_coefficient", "kernel": "numerics.kernel"}
+INTEGRATOR_X_CFL = [{}, {"cfl": 0.3}, {"integrator": "verlet"}, {"integrator": "verlet", "cfl": 0.3}]
+ONE_AT_A_TIME = [{"integrator": "verlet"}, {"cfl": 0.3}, {"sound_speed_coefficient": 10.0},
+                 {"kernel": "wendland_c2"}]
+FIELDS = ["case", "resolution", "integrator", "cfl", "sound_speed_coefficient", "kernel", "fluid_particles",
+          "steps", "wall_s", "threads", "measure", "error_pct", "second_error_pct", "shipped", "status"]
+
+
+REUSE = False  # --reuse: a run directory that holds a finished run is kept, not run again
 
 
 def run_case(case, run, threads, sets):
+    """Runs cases/CASE into RUN with the --set assignments; None, or why the run failed."""
+    if REUSE and os.path.exists(os.path.join(run, "log.txt")) and run_cost(run):
+        return None
     done = subprocess.run([os.path.join(ROOT, "build/release/wavesph"), "run", os.path.join(ROOT, "cases", case),
                            "-o", run, "--overwrite", "--threads", str(threads)]
                           + [a for s in sets for a in ("--set", s)],
                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    if done.returncode != 0:
-        sys.exit(f"runtime_error.py: the run {run} failed (status {done.returncode}):\n{done.stderr[-2000:]}")
+    if done.returncode == 0:
+        return None
+    last = [line for line in done.stderr.splitlines() if line.strip()][-1:] or [""]
+    return f"status {done.returncode}: {last[0]}"
 
 
-def still_tank_point(out, dx, integrator, cfl, threads):
-    run = os.path.join(out, f"still_tank_dx{dx * 1e3:.1f}mm_{integrator}_cfl{cfl}")
-    run_case("still_tank.toml", run, threads, [f"resolution.dx={dx}", f"numerics.integrator={integrator}",
-                                                f"numerics.cfl={cfl}", "output.snapshot_interval=1.0"])
+def knob_sets(knobs):
+    return [f"{KEYS[k]}={v}" for k, v in knobs.items()]
+
+
+def knob_tag(knobs):
+    return "_".join(f"{k}{v}" for k, v in knobs.items()) or "shipped"
+
+
+def cost(run, case, resolution, knobs, threads):
+    """The point's fields but its errors: the knobs, the particles, the steps and the wall time."""
+    steps, wall, used = run_cost(run)
+    n_fluid = int(read_csv(os.path.join(run, "series", "diagnostics.csv"))["n_fluid"][0])
+    return {"case": case, "resolution": resolution, **SHIPPED, **knobs, "fluid_particles": n_fluid, "steps": steps,
+            "wall_s": wall, "threads": used, "measure": "", "second_error_pct": "", "status": "ok",
+            "shipped": int(not knobs)}
+
+
+def failed(case, resolution, knobs, why):
+    return {"case": case, "resolution": resolution, **SHIPPED, **knobs, "fluid_particles": "", "steps": "",
+            "wall_s": "", "threads": "", "measure": "", "error_pct": "", "second_error_pct": "", "status": why,
+            "shipped": int(not knobs)}
+
+
+def run_point(out, name, case_file, res, slug, knobs, threads, sets):
+    """Runs a point's case with its knobs: (its run directory, None), or (None, the failed point)."""
+    run = os.path.join(out, f"{name}_{slug}_{knob_tag(knobs)}")
+    why = run_case(case_file, run, threads, sets + knob_sets(knobs))
+    return (None, failed(name, res, knobs, why)) if why else (run, None)
+
+
+def still_tank_point(out, dx, knobs, threads):
+    res = f"{dx * 1e3:.1f} mm"
+    run, bad = run_point(out, "still_tank", "still_tank.toml", res, f"dx{dx * 1e3:.1f}mm", knobs, threads,
+                         [f"resolution.dx={dx}", "output.snapshot_interval=1.0"])
+    if bad:
+        return bad
     with open(os.path.join(run, "case.toml"), "rb") as f:
         h = tomllib.load(f)["resolution"]["h_coefficient"] * np.sqrt(2.0) * dx  # as io/case_file.cpp
     d, rho0, g = 0.40, 1000.0, 9.81
@@ -72,19 +135,16 @@ def still_tank_point(out, dx, integrator, cfl, threads):
             err = np.mean(p[sel] - rho0 * g * (z_surface - z[sel])) / (rho0 * g * d)
             worst = max(worst, abs(err))
         z_lo += dx
-    steps, wall, used = run_cost(run)
-    n_fluid = int(read_csv(os.path.join(run, "series", "diagnostics.csv"))["n_fluid"][0])
-    return {"case": "still_tank", "resolution": f"{dx * 1e3:.1f} mm", "integrator": integrator, "cfl": cfl,
-            "fluid_particles": n_fluid, "steps": steps, "wall_s": wall, "threads": used,
-            "error_pct": round(100 * worst, 3), "second_error_pct": "",
-            "shipped": int((dx, integrator, cfl) == (0.01, "predictor_corrector", 0.2))}
+    return {**cost(run, "still_tank", res, knobs, threads), "error_pct": round(100 * worst, 3)}
 
 
-def dam_break_point(out, n, integrator, cfl, threads):
-    run = os.path.join(out, f"dam_break_a{n}_{integrator}_cfl{cfl}")
-    run_case("dam_break.toml", run, threads, [f"resolution.dx={A / n}", f"numerics.integrator={integrator}",
-                                               f"numerics.cfl={cfl}", "output.snapshot_interval=0.002",
-                                               "output.series_interval=0.001", f"time.end={END}"])
+def dam_break_point(out, n, knobs, threads):
+    res = f"a/{n}"
+    run, bad = run_point(out, "dam_break", "dam_break.toml", res, f"a{n}", knobs, threads,
+                         [f"resolution.dx={A / n}", "output.snapshot_interval=0.002", "output.series_interval=0.001",
+                          f"time.end={END}"])
+    if bad:
+        return bad
     with open(os.path.join(run, "case.toml"), "rb") as f:
         case = tomllib.load(f)
     a, x0, dx = dam_break_geometry(case)
@@ -94,12 +154,67 @@ def dam_break_point(out, n, integrator, cfl, threads):
     late = mm["T"] >= 2
     front = np.nanmax(np.abs(relative_errors(T, Z, mm["T"], mm["Z"])[late]))
     height = np.nanmax(np.abs(relative_errors(tau, eta, mh["tau"], mh["eta"])))
-    steps, wall, used = run_cost(run)
-    d = read_csv(os.path.join(run, "series", "diagnostics.csv"))
-    return {"case": "dam_break", "resolution": f"a/{n}", "integrator": integrator, "cfl": cfl,
-            "fluid_particles": int(d["n_fluid"][0]), "steps": steps, "wall_s": wall, "threads": used,
-            "error_pct": round(float(front), 2), "second_error_pct": round(float(height), 2),
-            "shipped": int((n, integrator, cfl) == (40, "predictor_corrector", 0.2))}
+    return {**cost(run, "dam_break", res, knobs, threads), "error_pct": round(float(front), 2),
+            "second_error_pct": round(float(height), 2)}
+
+
+def flume_point(out, dx, knobs, threads):
+    res = f"{dx * 1e3:.1f} mm"
+    run, bad = run_point(out, "flume", "flume.toml", res, f"dx{dx * 1e3:.1f}mm", knobs, threads,
+                         [f"resolution.dx={dx}", "time.end=8.5", "output.snapshot_interval=10"])
+    if bad:
+        return bad
+    _, heights = heights_against_linear(run)
+    g1 = [hh for hh in heights if hh[0] == "G1"]
+    if not g1:
+        return failed("flume", res, knobs, "no full wave at G1")
+    _, _, _, h_sph, h_lin, a1_sph, a1_lin = g1[0]
+    return {**cost(run, "flume", res, knobs, threads), "measure": round(h_sph / h_lin, 4),
+            "error_pct": round(100 * abs(h_sph / h_lin - 1), 2),
+            "second_error_pct": round(100 * abs(a1_sph / a1_lin - 1), 2)}
+
+
+def case08_point(out, dx, knobs, threads):
+    """Case 8's point with its mean F1 [N/m] as its measure; its error is set by case08_errors."""
+    res = f"{dx * 1e3:.1f} mm"
+    run, bad = run_point(out, "case08", "breakwater/demo.toml", res, f"dx{dx * 1e3:.1f}mm", knobs, threads,
+                         [f"resolution.dx={dx}", "output.snapshot_interval=10"])
+    if bad:
+        return bad
+    done = subprocess.run([os.path.join(ROOT, "build/release/wavesph"), "analyze", run, "--from", "2"],
+                          stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    if done.returncode != 0:
+        return failed("case08", res, knobs, f"analyze: {done.stderr.strip()[-300:]}")
+    with open(os.path.join(run, "report", "summary.json")) as f:
+        f1 = json.load(f)["force"]["cv"]["F1"]
+    if not f1["count"]:
+        return failed("case08", res, knobs, "no wave force F1")
+    return {**cost(run, "case08", res, knobs, threads), "measure": round(f1["mean"], 2)}
+
+
+def case08_errors(points, finest):
+    """Case 8's errors: the mean F1 against the finest shipped run's (resolution label `finest`)."""
+    pts = [p for p in points if p["case"] == "case08" and p["status"] == "ok"]
+    ref = [p["measure"] for p in pts if p["resolution"] == finest and p["shipped"]]
+    for p in pts:
+        p["error_pct"] = round(100 * abs(p["measure"] / ref[0] - 1), 2) if ref else ""
+
+
+# Each case: its point, its resolutions (coarse to fine), the resolution its knobs are changed at, and
+# whether integrator × CFL runs at every resolution.
+CASES = {
+    "dam_break": (dam_break_point, (20, 30, 40), 40, True),
+    "still_tank": (still_tank_point, (0.02, 0.01, 0.0067), 0.01, True),
+    "flume": (flume_point, (0.02, 0.0167, 0.0125), 0.0167, False),
+    "case08": (case08_point, (0.0167, 0.0125, 0.00833), 0.0125, False),
+}
+
+
+def variants(resolution, knobs_at, factorial):
+    """The knobs of the runs at one resolution."""
+    base = INTEGRATOR_X_CFL if factorial else [{}]
+    extra = [k for k in ONE_AT_A_TIME if k not in base] if resolution == knobs_at else []
+    return base + extra
 
 
 def pareto(points, key):
@@ -113,39 +228,56 @@ def pareto(points, key):
     return front
 
 
-PANELS = {"dam_break": (("error_pct", "dam break: surge front, T ≥ 2, against Martin & Moyce [%]"),
-                        ("second_error_pct", "dam break: column height against Martin & Moyce [%]")),
-          "still_tank": (("error_pct", "still tank: pressure against ρg(d − z′), of ρgd [%]"),)}
+PANELS = [("dam_break", "error_pct", "dam break: surge front, T ≥ 2, against Martin & Moyce [%]"),
+          ("dam_break", "second_error_pct", "dam break: column height against Martin & Moyce [%]"),
+          ("still_tank", "error_pct", "still tank: pressure against ρg(d − z′), of ρgd [%]"),
+          ("flume", "error_pct", "flume: H at 1 L against linear theory for the paddle's motion [%]"),
+          ("flume", "second_error_pct", "flume: first-harmonic height at 1 L, the same [%]"),
+          ("case08", "error_pct", "case 8 (CI size): mean F1 against the finest run's [%]")]
+
+
+def marker(p):
+    if p["kernel"] != SHIPPED["kernel"]:
+        return "D"
+    if p["sound_speed_coefficient"] != SHIPPED["sound_speed_coefficient"]:
+        return "^"
+    return "s" if p["integrator"] == "verlet" else "o"
 
 
 def plot(points, path):
-    cases = [c for c in PANELS if any(p["case"] == c for p in points)]
-    fig, axes = plt.subplots(len(cases), 2, figsize=(12, 5 * len(cases)), squeeze=False)
-    markers = {"predictor_corrector": "o", "verlet": "s"}
-    for row, case in zip(axes, cases):
-        pts = [p for p in points if p["case"] == case]
+    ok = [p for p in points if p["status"] == "ok" and p["error_pct"] != ""]
+    panels = [(c, k, t) for c, k, t in PANELS if any(p["case"] == c for p in ok)]
+    rows = (len(panels) + 2) // 2
+    fig, axes = plt.subplots(rows, 2, figsize=(12, 4.6 * rows), squeeze=False)
+    axes = axes.ravel()
+    for ax, (case, key, title) in zip(axes, panels):
+        pts = [p for p in ok if p["case"] == case]
         colours = {r: f"C{k}" for k, r in enumerate(dict.fromkeys(p["resolution"] for p in pts))}
-        for ax, (key, title) in zip(row, PANELS[case]):
-            for p in pts:
-                ax.plot(p["wall_s"], p[key], markers[p["integrator"]], ms=8, color=colours[p["resolution"]],
-                        mfc="none" if p["cfl"] == 0.3 else colours[p["resolution"]])
-                if p["shipped"]:
-                    ax.plot(p["wall_s"], p[key], "*", ms=18, color="k", mfc="none")
-            f = pareto(pts, key)
-            ax.plot([p["wall_s"] for p in f], [p[key] for p in f], "k--", lw=1)
-            ax.set_xscale("log")
-            ax.set_xlabel("wall time [s]")
-            ax.set_ylabel("largest |error| [%]")
-            ax.set_title(title, fontsize=10)
-        handles = [plt.Line2D([], [], ls="", marker="o", color=c, label=r) for r, c in colours.items()]
-        handles += [plt.Line2D([], [], ls="", marker="o", color="grey", label="predictor–corrector"),
-                    plt.Line2D([], [], ls="", marker="s", color="grey", label="Verlet"),
-                    plt.Line2D([], [], ls="", marker="o", color="grey", mfc="none", label="CFL 0.3 (open)"),
-                    plt.Line2D([], [], ls="", marker="*", ms=14, color="k", mfc="none", label="shipped default"),
-                    plt.Line2D([], [], ls="--", color="k", label="Pareto front")]
-        row[0].legend(handles=handles, fontsize=8)
-        if len(PANELS[case]) < 2:
-            row[1].axis("off")
+        for p in pts:
+            c = colours[p["resolution"]]
+            ax.plot(p["wall_s"], p[key], marker(p), ms=8, color=c, mfc="none" if p["cfl"] != SHIPPED["cfl"] else c)
+            if p["shipped"]:
+                ax.plot(p["wall_s"], p[key], "*", ms=18, color="k", mfc="none")
+        f = pareto(pts, key)
+        ax.plot([p["wall_s"] for p in f], [p[key] for p in f], "k--", lw=1)
+        ax.set_xscale("log")
+        ax.set_xlabel("wall time [s]")
+        ax.set_ylabel("|error| [%]")
+        ax.set_title(title, fontsize=10)
+        ax.legend(handles=[plt.Line2D([], [], ls="", marker="o", color=c, label=r) for r, c in colours.items()],
+                  fontsize=8, title="resolution", title_fontsize=8)
+    legend = axes[len(panels)]
+    legend.axis("off")
+    legend.legend(handles=[
+        plt.Line2D([], [], ls="", marker="o", color="grey", label="predictor–corrector"),
+        plt.Line2D([], [], ls="", marker="s", color="grey", label="Verlet"),
+        plt.Line2D([], [], ls="", marker="o", color="grey", mfc="none", label="CFL 0.3 (open)"),
+        plt.Line2D([], [], ls="", marker="^", color="grey", label="sound-speed coefficient 10"),
+        plt.Line2D([], [], ls="", marker="D", color="grey", label="Wendland C2 kernel"),
+        plt.Line2D([], [], ls="", marker="*", ms=14, color="k", mfc="none", label="shipped knobs"),
+        plt.Line2D([], [], ls="--", color="k", label="Pareto front")], loc="center", fontsize=10)
+    for ax in axes[len(panels) + 1:]:
+        ax.axis("off")
     fig.tight_layout()
     fig.savefig(path, dpi=100)
 
@@ -155,19 +287,33 @@ def main():
     parser.add_argument("out", nargs="?", default=os.path.join(ROOT, "runs", "runtime_error"),
                         help="directory of the runs and the CSV (default runs/runtime_error)")
     parser.add_argument("--threads", type=int, default=2, help="threads of each run (default 2)")
+    parser.add_argument("--cases", default=",".join(CASES),
+                        help=f"the cases, comma-separated (default all: {','.join(CASES)})")
     parser.add_argument("--notes", action="store_true", help="also write notes/runtime_error.{csv,png}")
+    parser.add_argument("--reuse", action="store_true",
+                        help="keep the finished runs already in OUT (of an earlier call: a run's directory names "
+                             "its case, resolution and knobs) and run only the others")
     opt = parser.parse_args()
+    global REUSE
+    REUSE = opt.reuse
     out, threads = opt.out, opt.threads
+    chosen = opt.cases.split(",")
+    unknown = [c for c in chosen if c not in CASES]
+    if unknown:
+        sys.exit(f"runtime_error.py: unknown case(s) {', '.join(unknown)} (the cases: {', '.join(CASES)})")
     os.makedirs(out, exist_ok=True)
-    subprocess.run([os.path.join(HERE, "build.sh")], check=True, stdout=subprocess.DEVNULL)
+    subprocess.run([os.path.join(HERE, "build.sh"), "release", "wavesph"], check=True, stdout=subprocess.DEVNULL)
     points = []
-    grid = [(dam_break_point, n) for n in (20, 30, 40)] + [(still_tank_point, dx) for dx in (0.02, 0.01, 0.0067)]
-    for point, resolution in grid:
-        for integrator in INTEGRATORS:
-            for cfl in CFLS:
-                p = point(out, resolution, integrator, cfl, threads)
-                print(", ".join(f"{k} {p[k]}" for k in FIELDS), flush=True)
+    for case in chosen:
+        point, resolutions, knobs_at, factorial = CASES[case]
+        for resolution in resolutions:
+            for knobs in variants(resolution, knobs_at, factorial):
+                p = point(out, resolution, knobs, threads)
+                print(", ".join(f"{k} {p.get(k, '')}" for k in FIELDS), flush=True)
                 points.append(p)
+        if case == "case08":
+            finest = resolutions[-1]
+            case08_errors(points, f"{finest * 1e3:.1f} mm")
     targets = [out] + ([os.path.join(ROOT, "notes")] if opt.notes else [])
     for d in targets:
         with open(os.path.join(d, "runtime_error.csv"), "w", newline="") as f:
@@ -175,11 +321,16 @@ def main():
             w.writeheader()
             w.writerows(points)
         plot(points, os.path.join(d, "runtime_error.png"))
-    for case, panels in PANELS.items():
-        for key, title in panels:
+    for case, key, title in PANELS:
+        pts = [p for p in points if p["case"] == case and p["status"] == "ok" and p[key] != ""]
+        if pts:
             print(f"Pareto front, {title}: " + "; ".join(
-                f"{p['resolution']} {p['integrator']} CFL {p['cfl']} ({p['wall_s']} s, {p[key]} %)"
-                for p in pareto([p for p in points if p["case"] == case], key)))
+                f"{p['resolution']} {knob_tag({k: p[k] for k in SHIPPED if p[k] != SHIPPED[k]})} "
+                f"({p['wall_s']} s, {p[key]} %)" for p in pareto(pts, key)))
+    for p in points:
+        if p["status"] != "ok":
+            print(f"FAILED: {p['case']} {p['resolution']} {knob_tag({k: p[k] for k in SHIPPED if p[k] != SHIPPED[k]})}:"
+                  f" {p['status']}")
 
 
 if __name__ == "__main__":

@@ -90,7 +90,7 @@ struct WallFrame {
 struct PairSums {
   double ax = 0, az = 0;    // acceleration [m/s²]
   double drho = 0;          // density rate [kg/m³/s]
-  double mu_max = 0;        // max_b |h v_ab·r_ab/(|r_ab|² + η²)| [m/s], for the time step
+  double mu_max = 0;        // max |h v_ab·r_ab/(|r_ab|² + η²)| over a's pairs taken from a [m/s], for the time step
   double uxs = 0, uzs = 0;  // XSPH sums Σ_b m_b v_ba W_ab/ρ̄_ab [m/s]
   double ax_caisson = 0;    // the part of ax that the caisson's wall particles exert [m/s²]
   bool leak = false;        // a is behind a wall
@@ -112,12 +112,16 @@ struct PairSums {
 // (kept while a's neighbours are walked) and b's (in the evaluation's store), each with the model's own
 // sums of the viscosity. A term computes what the two share once and adds it to both, weighted by the
 // other particle's mass or volume: a term odd in r_ab (a force) enters b's sums with the opposite sign.
+// The accelerations of the terms are summed first, into g, so that each particle's receives one sum a pair.
 template <class ViscositySums>
 struct PairTargets {
   PairSums& a;
   ViscositySums& va;
   PairSums& b;
   ViscositySums& vb;
+  // The pair's acceleration of a per unit mass of b, g (odd in the pair: b's per unit mass of a is −g),
+  // summed over the terms and added to a (m_b·g) and to b (−m_a·g) once [m/s² per unit of mass].
+  double gx = 0, gz = 0;
 };
 
 }  // namespace wavesph

@@ -3,8 +3,9 @@
 // fluid pair (a, b) once and calls
 //   pi_ab(a, pair, s)                 if the model has it: a term along ∇_a W_ab, added to P_a/ρ_a² + P_b/ρ_b²
 //                                     (symmetric in the pair, so the one value serves both particles);
-//   add_pair(a, own, pair, s, t)      if the model has it: its acceleration of a and of b and its own sums of
-//                                     both (PairTargets t, pair_record.hpp), after the pressure term;
+//   add_pair(a, own, pair, s, t)      if the model has it: its acceleration of a per unit mass of b, added to
+//                                     the pair's (t.gx, t.gz: a receives m_b·g, b −m_a·g, once for all the
+//                                     terms), and its own sums of both (PairTargets t, pair_record.hpp);
 // own = begin(s, i) is what the model reads of a once before a's pairs; finish(s, i, rho, v) stores what
 // a's sums v give once every pair is in. A new model is one struct here (kName, from(), its terms) and one
 // line in solver_registry.cpp.
@@ -89,13 +90,10 @@ struct LaminarViscosity {
   }
   // The pair's term per unit mass of the other particle, odd in the pair (v_ba = −v_ab).
   template <class Own, class Sums>
-  void add_pair(const FluidSelf& a, const Own&, const FluidPair& q, const Particles&, PairTargets<Sums>& t) const {
+  void add_pair(const FluidSelf&, const Own&, const FluidPair& q, const Particles&, PairTargets<Sums>& t) const {
     const double lam = 4.0 * nu0 * q.f * q.r2 * q.inv_rr;
-    const double lx = lam * q.dvx, lz = lam * q.dvz;
-    t.a.ax += q.m_j * lx;
-    t.a.az += q.m_j * lz;
-    t.b.ax -= a.m * lx;
-    t.b.az -= a.m * lz;
+    t.gx += lam * q.dvx;
+    t.gz += lam * q.dvz;
   }
 };
 
@@ -155,11 +153,8 @@ struct LaminarSpsViscosity : LaminarViscosity {
     const double sxx = own.txx + s.tau_xx[j] * inv;
     const double sxz = own.txz + s.tau_xz[j] * inv;
     const double szz = own.tzz + s.tau_zz[j] * inv;
-    const double tx = sxx * fx + sxz * fz, tz = sxz * fx + szz * fz;
-    t.a.ax += q.m_j * tx;
-    t.a.az += q.m_j * tz;
-    t.b.ax -= a.m * tx;
-    t.b.az -= a.m * tz;
+    t.gx += sxx * fx + sxz * fz;
+    t.gz += sxz * fx + szz * fz;
   }
   // The stress of this evaluation, where the next one reads it (Particles::tau_new_*, swapped in after the
   // pass).

@@ -11,12 +11,12 @@
 // The pairs come from the one traversal (core/pair_loop.hpp). Each fluid pair is taken once, from the
 // particle of lower index: it is set up once as a FluidPair (pair_record.hpp), and its terms — continuity
 // and pressure here, the viscosity's in its model (viscosity.hpp) — compute what a and b share once and add
-// it to both (PairTargets). The pairs are walked strip by strip, the even strips then the odd ones
-// (CellIndex::strip), so that the sums are the same bits for any thread count; a last pass over the
-// particles turns the sums into the rates. The wall's terms, in the wall type of the particle (wall_set.hpp:
-// repulsive_wall.hpp, dummy_wall.hpp), act on the fluid particle alone.
-// What the case does not name is not compiled in (Kernel, Viscosity, kXsph, kKgc and Wall are policies).
-// The density diffusion is chosen once per evaluation: the pair loop is compiled with and without it.
+// it to both (PairTargets; the accelerations summed over the terms first). The pairs are walked strip by strip, the
+// even strips then the odd ones (CellIndex::strip), so that the sums are the same bits for any thread count; a last
+// pass over the particles turns the sums into the rates. The wall's terms, in the wall type of the particle
+// (wall_set.hpp: repulsive_wall.hpp, dummy_wall.hpp), act on the fluid particle alone. What the case does not name is
+// not compiled in (Kernel, Viscosity, kXsph, kKgc and Wall are policies). The density diffusion is chosen once per
+// evaluation: the pair loop is compiled with and without it.
 #pragma once
 
 #include <algorithm>
@@ -144,7 +144,9 @@ class WcsphForces {
   void add_particle(const Particles& s, const CellIndex& cells, std::uint32_t i, double four_h2) const {
     const FluidSelf a = FluidSelf::of(s, i);
     const typename Viscosity::Own own = visc_.begin(s, i);
-    PairSums sums;
+    // The walls' terms go to a sum of their own: with one sum for both, GCC keeps it in memory and every
+    // fluid pair's terms go through a store and a load (notes/performance.md).
+    PairSums sums, wall_sums;
     typename Viscosity::Sums v;
     for_each_pair(
         s, cells, i, four_h2,
@@ -153,14 +155,16 @@ class WcsphForces {
           PairTargets<typename Viscosity::Sums> t{sums, v, b.p, b.v};
           add_fluid_pair<kDiffusion>(a, own, q, s, t);
         },
-        [&](const Pair& q) { wall_.add_pair(a, q, s, kernel_, track_caisson_, sums); });
+        [&](const Pair& q) { wall_.add_pair(a, q, s, kernel_, track_caisson_, wall_sums); });
     sums_[i].p.add(sums);
+    sums_[i].p.add(wall_sums);
     sums_[i].v.add(v);
   }
 
   // The terms of one fluid pair (a, b), into both: the pair set up once, then continuity (even in the
-  // pair), the pressure term with the viscosity's part along ∇W (odd), the viscosity's own term, XSPH
-  // (odd) and the time step's μ_ab.
+  // pair), the pressure term with the viscosity's part along ∇W (odd) and the viscosity's own term, summed
+  // into the pair's acceleration per unit mass (PairTargets::gx, gz) and added to a and b once, XSPH (odd)
+  // and the time step's μ_ab.
   template <bool kDiffusion>
   void add_fluid_pair(const FluidSelf& a, const typename Viscosity::Own& own, const Pair& q, const Particles& s,
                       PairTargets<typename Viscosity::Sums>& t) const {
@@ -172,12 +176,13 @@ class WcsphForces {
     double f_c = p.f;
     if constexpr (kKgc) f_c = p.f * correction_.factor(a.i, j);
     const double cont = f_c * p.vdotr;
-    t.a.drho += p.m_j * cont;
-    t.b.drho += a.m * cont;
     if constexpr (kDiffusion) {
       const double d = diffusion_.share(a.i, j, q.dx, q.dz, p.f, q.r2);
-      t.a.drho += s.vol[j] * d;
-      t.b.drho -= a.vol * d;
+      t.a.drho += p.m_j * cont + s.vol[j] * d;
+      t.b.drho += a.m * cont - a.vol * d;
+    } else {
+      t.a.drho += p.m_j * cont;
+      t.b.drho += a.m * cont;
     }
     double fx, fz;
     if constexpr (kKgc) {
@@ -193,11 +198,13 @@ class WcsphForces {
       fx = coef * p.f * q.dx;
       fz = coef * p.f * q.dz;
     }
-    t.a.ax -= p.m_j * fx;
-    t.a.az -= p.m_j * fz;
-    t.b.ax += a.m * fx;
-    t.b.az += a.m * fz;
+    t.gx = -fx;
+    t.gz = -fz;
     if constexpr (HasPairTerm<Viscosity>) visc_.add_pair(a, own, p, s, t);
+    t.a.ax += p.m_j * t.gx;
+    t.a.az += p.m_j * t.gz;
+    t.b.ax -= a.m * t.gx;
+    t.b.az -= a.m * t.gz;
     if constexpr (kXsph) {
       const double w = kernel_.w(p.r) * 2.0 / (a.rho + p.rho_j);
       const double wx = w * p.dvx, wz = w * p.dvz;
@@ -206,9 +213,9 @@ class WcsphForces {
       t.b.uxs += a.m * wx;
       t.b.uzs += a.m * wz;
     }
-    const double mu = p.mu(prm_.h, a.rho);
-    t.a.mu_max = std::max(t.a.mu_max, mu);
-    t.b.mu_max = std::max(t.b.mu_max, mu);
+    // The time step needs only the largest |μ_ab| of all pairs (min_a h/(c0 + max_b |μ_ab|) is h/(c0 + the
+    // largest of all)): the pair's goes to a's alone.
+    t.a.mu_max = std::max(t.a.mu_max, p.mu(prm_.h, a.rho));
   }
 
   // A fluid particle's sums of one evaluation: its pairs' and its viscosity model's.

@@ -28,7 +28,7 @@ TEST(DamBreakImpact, TheFrontReachesTheWallNoFasterThanRittersAndThePressureThen
   // arrive by T = 3 all the same (the bed's friction and the repulsive wall's layer slow it, not stop it).
   const double t_ritter = 1.01 / (2.0 * H) / scale;
   std::vector<double> arrival(probes.size(), NAN), mean_after(probes.size(), 0.0);
-  std::size_t n_after = 0;
+  std::size_t n_after = 0, p4_dry_after = 0;
   for (std::size_t k = 0; k < t.size(); ++k) {
     for (std::size_t i = 0; i < probes.size(); ++i) {
       const double v = p[probes[i]][k];
@@ -39,6 +39,7 @@ TEST(DamBreakImpact, TheFrontReachesTheWallNoFasterThanRittersAndThePressureThen
       if (t[k] * scale >= 2.7) mean_after[i] += v;
     }
     n_after += t[k] * scale >= 2.7;
+    p4_dry_after += t[k] * scale >= 2.7 && p["P4"][k] == 0.0;
   }
   for (std::size_t i = 0; i < 3; ++i) EXPECT_LT(arrival[i], 3.0) << probes[i];
   // The impact at the foot of the wall exceeds the column's hydrostatic pressure ρgH: the front's
@@ -47,12 +48,15 @@ TEST(DamBreakImpact, TheFrontReachesTheWallNoFasterThanRittersAndThePressureThen
   for (double v : p["P1"]) peak = std::max(peak, v);
   EXPECT_GT(peak, rho_g_h);
   // After the impact (T from 2.7 to 3.43) the water piles up against the wall: the mean pressure falls
-  // with the probe's height (this run: 0.91, 0.76, 0.49, 0.12 ρgH at 3, 15, 30, 80 mm).
+  // with the probe's height (this run: 0.94, 0.75, 0.48, −0.04 ρgH at 3, 15, 30, 80 mm; at dx = 9.9 and
+  // 10.1 mm 0.65, 0.53, 0.43, 0.05 and 0.52, 0.39, 0.26, −0.05: the pressure noise, ±1 ρgH at this
+  // resolution, leaves the highest probe's mean within 0.05 ρgH of zero, either sign), and the highest
+  // probe is under water all the while (it reads fluid within 2h at every sample).
   ASSERT_GT(n_after, 100u);
   for (std::size_t i = 0; i + 1 < probes.size(); ++i) {
     EXPECT_GT(mean_after[i], mean_after[i + 1]) << probes[i] << " against " << probes[i + 1];
   }
-  EXPECT_GT(mean_after[3], 0.0);  // the highest probe is under water by then
+  EXPECT_EQ(p4_dry_after, 0u) << "samples of P4 without fluid after T = 2.7";
 }
 
 }  // namespace
