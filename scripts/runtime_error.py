@@ -68,12 +68,14 @@ FIELDS = ["case", "resolution", "integrator", "cfl", "sound_speed_coefficient", 
           "steps", "wall_s", "threads", "measure", "error_pct", "second_error_pct", "shipped", "status"]
 
 
-REUSE = False  # --reuse: a run directory that holds a finished run is kept, not run again
+class NoMeasure(Exception):
+    """A finished run whose error cannot be measured, and why."""
 
 
-def run_case(case, run, threads, sets):
-    """Runs cases/CASE into RUN with the --set assignments; None, or why the run failed."""
-    if REUSE and os.path.exists(os.path.join(run, "log.txt")) and run_cost(run):
+def run_case(case, run, threads, sets, reuse):
+    """Runs cases/CASE into RUN with the --set assignments (with `reuse`, a finished run there is kept); None,
+    or why the run failed."""
+    if reuse and os.path.exists(os.path.join(run, "log.txt")) and run_cost(run):
         return None
     done = subprocess.run([os.path.join(ROOT, "build/release/wavesph"), "run", os.path.join(ROOT, "cases", case),
                            "-o", run, "--overwrite", "--threads", str(threads)]
@@ -93,34 +95,7 @@ def knob_tag(knobs):
     return "_".join(f"{k}{v}" for k, v in knobs.items()) or "shipped"
 
 
-def cost(run, case, resolution, knobs, threads):
-    """The point's fields but its errors: the knobs, the particles, the steps and the wall time."""
-    steps, wall, used = run_cost(run)
-    n_fluid = int(read_csv(os.path.join(run, "series", "diagnostics.csv"))["n_fluid"][0])
-    return {"case": case, "resolution": resolution, **SHIPPED, **knobs, "fluid_particles": n_fluid, "steps": steps,
-            "wall_s": wall, "threads": used, "measure": "", "second_error_pct": "", "status": "ok",
-            "shipped": int(not knobs)}
-
-
-def failed(case, resolution, knobs, why):
-    return {"case": case, "resolution": resolution, **SHIPPED, **knobs, "fluid_particles": "", "steps": "",
-            "wall_s": "", "threads": "", "measure": "", "error_pct": "", "second_error_pct": "", "status": why,
-            "shipped": int(not knobs)}
-
-
-def run_point(out, name, case_file, res, slug, knobs, threads, sets):
-    """Runs a point's case with its knobs: (its run directory, None), or (None, the failed point)."""
-    run = os.path.join(out, f"{name}_{slug}_{knob_tag(knobs)}")
-    why = run_case(case_file, run, threads, sets + knob_sets(knobs))
-    return (None, failed(name, res, knobs, why)) if why else (run, None)
-
-
-def still_tank_point(out, dx, knobs, threads):
-    res = f"{dx * 1e3:.1f} mm"
-    run, bad = run_point(out, "still_tank", "still_tank.toml", res, f"dx{dx * 1e3:.1f}mm", knobs, threads,
-                         [f"resolution.dx={dx}", "output.snapshot_interval=1.0"])
-    if bad:
-        return bad
+def still_tank_error(run, dx):
     with open(os.path.join(run, "case.toml"), "rb") as f:
         h = tomllib.load(f)["resolution"]["h_coefficient"] * np.sqrt(2.0) * dx  # as io/case_file.cpp
     d, rho0, g = 0.40, 1000.0, 9.81
@@ -135,16 +110,10 @@ def still_tank_point(out, dx, knobs, threads):
             err = np.mean(p[sel] - rho0 * g * (z_surface - z[sel])) / (rho0 * g * d)
             worst = max(worst, abs(err))
         z_lo += dx
-    return {**cost(run, "still_tank", res, knobs, threads), "error_pct": round(100 * worst, 3)}
+    return {"error_pct": round(100 * worst, 3)}
 
 
-def dam_break_point(out, n, knobs, threads):
-    res = f"a/{n}"
-    run, bad = run_point(out, "dam_break", "dam_break.toml", res, f"a{n}", knobs, threads,
-                         [f"resolution.dx={A / n}", "output.snapshot_interval=0.002", "output.series_interval=0.001",
-                          f"time.end={END}"])
-    if bad:
-        return bad
+def dam_break_error(run, _n):
     with open(os.path.join(run, "case.toml"), "rb") as f:
         case = tomllib.load(f)
     a, x0, dx = dam_break_geometry(case)
@@ -154,42 +123,29 @@ def dam_break_point(out, n, knobs, threads):
     late = mm["T"] >= 2
     front = np.nanmax(np.abs(relative_errors(T, Z, mm["T"], mm["Z"])[late]))
     height = np.nanmax(np.abs(relative_errors(tau, eta, mh["tau"], mh["eta"])))
-    return {**cost(run, "dam_break", res, knobs, threads), "error_pct": round(float(front), 2),
-            "second_error_pct": round(float(height), 2)}
+    return {"error_pct": round(float(front), 2), "second_error_pct": round(float(height), 2)}
 
 
-def flume_point(out, dx, knobs, threads):
-    res = f"{dx * 1e3:.1f} mm"
-    run, bad = run_point(out, "flume", "flume.toml", res, f"dx{dx * 1e3:.1f}mm", knobs, threads,
-                         [f"resolution.dx={dx}", "time.end=8.5", "output.snapshot_interval=10"])
-    if bad:
-        return bad
-    _, heights = heights_against_linear(run)
-    g1 = [hh for hh in heights if hh[0] == "G1"]
+def flume_error(run, _dx):
+    g1 = [hh for hh in heights_against_linear(run)[1] if hh[0] == "G1"]
     if not g1:
-        return failed("flume", res, knobs, "no full wave at G1")
+        raise NoMeasure("no full wave at G1")
     _, _, _, h_sph, h_lin, a1_sph, a1_lin = g1[0]
-    return {**cost(run, "flume", res, knobs, threads), "measure": round(h_sph / h_lin, 4),
-            "error_pct": round(100 * abs(h_sph / h_lin - 1), 2),
+    return {"measure": round(h_sph / h_lin, 4), "error_pct": round(100 * abs(h_sph / h_lin - 1), 2),
             "second_error_pct": round(100 * abs(a1_sph / a1_lin - 1), 2)}
 
 
-def case08_point(out, dx, knobs, threads):
-    """Case 8's point with its mean F1 [N/m] as its measure; its error is set by case08_errors."""
-    res = f"{dx * 1e3:.1f} mm"
-    run, bad = run_point(out, "case08", "breakwater/demo.toml", res, f"dx{dx * 1e3:.1f}mm", knobs, threads,
-                         [f"resolution.dx={dx}", "output.snapshot_interval=10"])
-    if bad:
-        return bad
+def case08_f1(run, _dx):
+    """Case 8's mean F1 [N/m] as its measure; its error is set by case08_errors."""
     done = subprocess.run([os.path.join(ROOT, "build/release/wavesph"), "analyze", run, "--from", "2"],
                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     if done.returncode != 0:
-        return failed("case08", res, knobs, f"analyze: {done.stderr.strip()[-300:]}")
+        raise NoMeasure(f"analyze: {done.stderr.strip()[-300:]}")
     with open(os.path.join(run, "report", "summary.json")) as f:
         f1 = json.load(f)["force"]["cv"]["F1"]
     if not f1["count"]:
-        return failed("case08", res, knobs, "no wave force F1")
-    return {**cost(run, "case08", res, knobs, threads), "measure": round(f1["mean"], 2)}
+        raise NoMeasure("no wave force F1")
+    return {"measure": round(f1["mean"], 2)}
 
 
 def case08_errors(points, finest):
@@ -200,14 +156,53 @@ def case08_errors(points, finest):
         p["error_pct"] = round(100 * abs(p["measure"] / ref[0] - 1), 2) if ref else ""
 
 
-# Each case: its point, its resolutions (coarse to fine), the resolution its knobs are changed at, and
-# whether integrator × CFL runs at every resolution.
+def mm(dx):
+    return f"{dx * 1e3:.1f} mm"
+
+
+class Case:
+    """A case of the harness: its file, its resolutions (coarse to fine) and their label, the settings of a
+    run at a resolution, its error measure (run directory, resolution → the point's error fields), the
+    resolution its knobs are changed at, and whether integrator × CFL runs at every resolution."""
+
+    def __init__(self, file, resolutions, label, sets, measure, knobs_at, factorial):
+        self.file, self.resolutions, self.label, self.sets = file, resolutions, label, sets
+        self.measure, self.knobs_at, self.factorial = measure, knobs_at, factorial
+
+
 CASES = {
-    "dam_break": (dam_break_point, (20, 30, 40), 40, True),
-    "still_tank": (still_tank_point, (0.02, 0.01, 0.0067), 0.01, True),
-    "flume": (flume_point, (0.02, 0.0167, 0.0125), 0.0167, False),
-    "case08": (case08_point, (0.0167, 0.0125, 0.00833), 0.0125, False),
+    "dam_break": Case("dam_break.toml", (20, 30, 40), lambda n: f"a/{n}",
+                      lambda n: [f"resolution.dx={A / n}", "output.snapshot_interval=0.002",
+                                 "output.series_interval=0.001", f"time.end={END}"], dam_break_error, 40, True),
+    "still_tank": Case("still_tank.toml", (0.02, 0.01, 0.0067), mm,
+                       lambda dx: [f"resolution.dx={dx}", "output.snapshot_interval=1.0"], still_tank_error, 0.01, True),
+    "flume": Case("flume.toml", (0.02, 0.0167, 0.0125), mm,
+                  lambda dx: [f"resolution.dx={dx}", "time.end=8.5", "output.snapshot_interval=10"], flume_error,
+                  0.0167, False),
+    "case08": Case("breakwater/demo.toml", (0.0167, 0.0125, 0.00833), mm,
+                   lambda dx: [f"resolution.dx={dx}", "output.snapshot_interval=10"], case08_f1, 0.0125, False),
 }
+
+
+def point(out, name, resolution, knobs, threads, reuse):
+    """One run of case `name` at `resolution` with `knobs`, and its point: the knobs, the cost (particles,
+    steps, wall time) and the case's error measure, or the reason it has none (status)."""
+    case = CASES[name]
+    res = case.label(resolution)
+    p = {f: "" for f in FIELDS}
+    p.update({"case": name, "resolution": res, **SHIPPED, **knobs, "shipped": int(not knobs), "status": "ok"})
+    run = os.path.join(out, f"{name}_{res.replace('/', '').replace(' ', '')}_{knob_tag(knobs)}")
+    why = run_case(case.file, run, threads, case.sets(resolution) + knob_sets(knobs), reuse)
+    if why:
+        return {**p, "status": why}
+    try:
+        p.update(case.measure(run, resolution))
+    except NoMeasure as e:
+        return {**p, "status": str(e)}
+    steps, wall, used = run_cost(run)
+    n_fluid = int(read_csv(os.path.join(run, "series", "diagnostics.csv"))["n_fluid"][0])
+    p.update({"fluid_particles": n_fluid, "steps": steps, "wall_s": wall, "threads": used})
+    return p
 
 
 def variants(resolution, knobs_at, factorial):
@@ -294,8 +289,6 @@ def main():
                         help="keep the finished runs already in OUT (of an earlier call: a run's directory names "
                              "its case, resolution and knobs) and run only the others")
     opt = parser.parse_args()
-    global REUSE
-    REUSE = opt.reuse
     out, threads = opt.out, opt.threads
     chosen = opt.cases.split(",")
     unknown = [c for c in chosen if c not in CASES]
@@ -304,16 +297,15 @@ def main():
     os.makedirs(out, exist_ok=True)
     subprocess.run([os.path.join(HERE, "build.sh"), "release", "wavesph"], check=True, stdout=subprocess.DEVNULL)
     points = []
-    for case in chosen:
-        point, resolutions, knobs_at, factorial = CASES[case]
-        for resolution in resolutions:
-            for knobs in variants(resolution, knobs_at, factorial):
-                p = point(out, resolution, knobs, threads)
-                print(", ".join(f"{k} {p.get(k, '')}" for k in FIELDS), flush=True)
+    for name in chosen:
+        case = CASES[name]
+        for resolution in case.resolutions:
+            for knobs in variants(resolution, case.knobs_at, case.factorial):
+                p = point(out, name, resolution, knobs, threads, opt.reuse)
+                print(", ".join(f"{k} {p[k]}" for k in FIELDS), flush=True)
                 points.append(p)
-        if case == "case08":
-            finest = resolutions[-1]
-            case08_errors(points, f"{finest * 1e3:.1f} mm")
+        if name == "case08":
+            case08_errors(points, case.label(case.resolutions[-1]))
     targets = [out] + ([os.path.join(ROOT, "notes")] if opt.notes else [])
     for d in targets:
         with open(os.path.join(d, "runtime_error.csv"), "w", newline="") as f:

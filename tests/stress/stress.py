@@ -40,14 +40,15 @@ TIMEOUT_FACTOR = 4        # a run taking longer than this × its expected wall t
 
 
 class Run:
-    """One stress run. expect: "stable" (it must reach its end), "either" (or stop by the monitor with its
-    message, or be refused by the case reader), or "stable_or_through_wall" (or be stopped by the monitor's
-    through-wall check alone, after water has overtopped: a known weakness of the repulsive wall, reported
-    loudly, notes/stability.md)."""
+    """One stress run. expect: "stable" (it must reach its end) or "either" (or stop by the monitor with its
+    message, or be refused by the case reader). known_stop = (event, weakness): a stable run may also be
+    stopped by that one monitor event, a known weakness reported loudly in its result."""
 
-    def __init__(self, name, case, sets, end, expect="stable", still=False, overtops=False, wall_expected=120):
+    def __init__(self, name, case, sets, end, expect="stable", still=False, overtops=False, wall_expected=120,
+                 known_stop=None):
         self.name, self.case, self.sets, self.end = name, case, sets, end
         self.expect, self.still, self.overtops, self.wall_expected = expect, still, overtops, wall_expected
+        self.known_stop = known_stop
 
 
 def stress_runs(full):
@@ -66,8 +67,9 @@ def stress_runs(full):
         # the caisson's seaward crest corner in some realisations (at dx = 1.97–2.02 cm, 1 in 6 runs of one
         # build, 2 in 6 of another, from 5.0 s; the 40 s run at 24.2 s): the repulsive wall's known leak.
         Run("overtopping_low_crest", "breakwater/case13.toml", ["resolution.dx=0.02", "breakwater.caisson_crest_z=0.33"],
-            40.0 if full else 7.0, expect="stable_or_through_wall", overtops=True,
-            wall_expected=2400 if full else 300),
+            40.0 if full else 7.0, overtops=True, wall_expected=2400 if full else 300,
+            known_stop=("through_wall", "the repulsive wall's crest corner let a particle through "
+                                        "(notes/stability.md)")),
         Run("dam_break_far_wall", "dam_break.toml", ["resolution.dx=5e-3", "time.end=2.0"], 2.0 if full else 1.0,
             wall_expected=120),
     ]
@@ -194,15 +196,12 @@ def judge(run, out, status, stderr, wall):
         row["message"] = fatal[-1]["message"] if fatal else line
         if not fatal or "Likely cause" not in line:
             problems.append("status 3 without the monitor's message and event: " + line)
-        if run.expect == "stable":
+        if run.known_stop and row["stopped_by"] == run.known_stop[0]:
+            row["known_weakness"] = run.known_stop[1]
+            if run.overtops and (not d or d["n_overtopped"][-1] == 0):
+                problems.append("stopped before any water went over the crest: " + line)
+        elif run.expect == "stable":
             problems.append("the monitor stopped a run that must be stable: " + line)
-        elif run.expect == "stable_or_through_wall":
-            if row["stopped_by"] != "through_wall":
-                problems.append("the monitor stopped the run, and not for a particle through a wall: " + line)
-            elif not d or d["n_overtopped"][-1] == 0:
-                problems.append("a particle through a wall before any water went over the crest: " + line)
-            else:
-                row["known_weakness"] = "the repulsive wall let a particle through (notes/stability.md)"
     elif status == 2 and run.expect == "either":
         # Numerics the case reader refuses: one line naming the key, before any run.
         lines = stderr.strip().splitlines()
