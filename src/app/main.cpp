@@ -75,9 +75,10 @@ int cmd_run(const std::string& path, std::string out, int threads, std::optional
 }
 
 int cmd_resume(const std::string& dir, int threads, std::optional<double> end_time,
-               std::optional<std::int64_t> max_steps) {
+               std::optional<std::int64_t> max_steps, bool any_build) {
   RunOptions opt = run_options(threads, end_time, max_steps);
   opt.out_dir = dir;
+  opt.any_build = any_build;
   install_stop_handlers();
   return finished(resume_run(opt), dir);
 }
@@ -251,6 +252,10 @@ int main(int argc, char** argv) {
   resume->add_option("--threads", threads,
                      "OpenMP threads, at most 4 × the processors (any count: the result is the same bits)");
   resume->add_option("--max-steps", max_steps, "Stop after this many more steps");
+  bool any_build = false;
+  resume->add_flag("--any-build", any_build,
+                   "Accept a checkpoint written by another build (after an upgrade): the run goes on, with a "
+                   "warning in the log, but no longer the same bits as an uninterrupted run");
 
   std::vector<std::string> run_dirs;
   double t_from = 10.0;
@@ -296,7 +301,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (*run) return cmd_run(case_path, out_dir, threads, end_time, max_steps, sets, overwrite);
-    if (*resume) return cmd_resume(resume_dir, threads, end_time, max_steps);
+    if (*resume) return cmd_resume(resume_dir, threads, end_time, max_steps, any_build);
     if (*check) return cmd_check(case_path, sets);
     if (*formulas) return cmd_formulas(case_path, sets, json, design_height_factor);
     if (*analyze) return cmd_analyze(run_dirs, out_dir, t_from, !no_plots);

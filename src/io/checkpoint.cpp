@@ -234,7 +234,7 @@ class CheckpointReader {
   std::uintmax_t file_size_ = 0;  // [B]
 };
 
-Checkpoint Checkpoint::read(const std::string& path) try {
+Checkpoint Checkpoint::read(const std::string& path, BuildCheck builds) try {
   const CheckpointReader r(path);
   if (r.text("signature") != kSignature) r.fail("not a wavesph checkpoint (signature)", false);
   const std::vector<std::uint64_t> format = r.array<std::uint64_t>("format");
@@ -243,13 +243,15 @@ Checkpoint Checkpoint::read(const std::string& path) try {
            true);
   }
   const std::string build = r.text("build_id");
-  if (build != build_id()) {
-    r.fail(fmt::format("written by build '{}', this is '{}': a restart is exact only with the same build", build,
-                       build_id()),
+  if (builds == BuildCheck::kSame && build != build_id()) {
+    r.fail(fmt::format("written by build '{}', this is '{}': a restart is exact only with the same build "
+                       "(`wavesph resume --any-build` continues it, without that guarantee)",
+                       build, build_id()),
            true);
   }
   Checkpoint c;
   c.path_ = path;
+  c.build_ = build;
   c.case_text_ = r.text("case");
   Particles& s = c.particles_;
   std::size_t n = 0;
@@ -331,12 +333,13 @@ std::vector<std::string> list_checkpoints(const std::string& dir) {
   return out;
 }
 
-Checkpoint newest_valid_checkpoint(const std::string& dir, const std::function<void(const std::string&)>& warn) {
+Checkpoint newest_valid_checkpoint(const std::string& dir, const std::function<void(const std::string&)>& warn,
+                                   BuildCheck builds) {
   const std::vector<std::string> all = list_checkpoints(dir);
   if (all.empty()) throw CheckpointError(fmt::format("{}: no checkpoint in {}/checkpoints", dir, dir), false);
   for (const std::string& path : all) {
     try {
-      return Checkpoint::read(path);
+      return Checkpoint::read(path, builds);
     } catch (const CheckpointError& e) {
       if (e.incompatible) throw;
       // Set aside, not deleted (it may tell what went wrong), and out of the way of the newest `keep`.

@@ -61,13 +61,19 @@ void seal_checkpoint_image(std::span<char> image);
 // Removes the temporary files a kill during a write left in DIR/checkpoints and DIR/snapshots.
 void remove_temporary_files(const std::string& dir);
 
+// Which writers a read accepts. kSame: only this build (a restart that continues with the same bits as an
+// uninterrupted run). kAny: any build of this format (continuing a long run after an upgrade or a rebuild;
+// the bits then differ from an uninterrupted run of either build wherever the builds compute differently).
+enum class BuildCheck { kSame, kAny };
+
 // A checkpoint read back whole: every dataset read and its checksums verified.
 class Checkpoint {
  public:
   // Throws CheckpointError naming the file and the reason.
-  static Checkpoint read(const std::string& path);
+  static Checkpoint read(const std::string& path, BuildCheck builds = BuildCheck::kSame);
 
   const std::string& path() const { return path_; }
+  const std::string& build() const { return build_; }  // the build that wrote it
   const std::string& case_text() const { return case_text_; }
   Particles& particles() { return particles_; }
   // Assigns every value the visit names; throws CheckpointError (incompatible) for a name it lacks.
@@ -75,7 +81,7 @@ class Checkpoint {
 
  private:
   friend class CheckpointReader;
-  std::string path_, case_text_;
+  std::string path_, build_, case_text_;
   Particles particles_;
   std::map<std::string, std::vector<double>, std::less<>> reals_;
   std::map<std::string, std::vector<std::uint64_t>, std::less<>> counts_;
@@ -86,7 +92,9 @@ std::vector<std::string> list_checkpoints(const std::string& dir);
 
 // The newest checkpoint of DIR that reads back whole; `warn` is told of each damaged one skipped (and
 // renamed *.h5.damaged, out of the list and of the count kept). Throws
-// CheckpointError when there is none, or when the newest readable one is from another build or format.
-Checkpoint newest_valid_checkpoint(const std::string& dir, const std::function<void(const std::string&)>& warn);
+// CheckpointError when there is none, or when the newest readable one is from another format or (unless
+// `builds` is kAny) another build.
+Checkpoint newest_valid_checkpoint(const std::string& dir, const std::function<void(const std::string&)>& warn,
+                                   BuildCheck builds = BuildCheck::kSame);
 
 }  // namespace wavesph

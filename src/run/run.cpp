@@ -222,10 +222,17 @@ RunSummary resume_run(const RunOptions& opt) {
   const Case c = load_case((dir / "case.toml").string());
   RunLog log((dir / "log.txt").string(), opt.console);
   remove_temporary_files(dir.string());
-  Checkpoint ck = newest_valid_checkpoint(dir.string(), [&](const std::string& w) {
+  const auto warn = [&](const std::string& w) {
     log.line(fmt::format("warning: {}", w), false);
     if (opt.console) std::fprintf(opt.console, "wavesph: warning: %s\n", w.c_str());
-  });
+  };
+  Checkpoint ck = newest_valid_checkpoint(dir.string(), warn, opt.any_build ? BuildCheck::kAny : BuildCheck::kSame);
+  if (ck.build() != build_id()) {
+    warn(
+        fmt::format("{} was written by build '{}'; this is '{}': the run goes on, but from here its bits may "
+                    "differ from an uninterrupted run's",
+                    ck.path(), ck.build(), build_id()));
+  }
   if (physics_of(parse_case(ck.case_text(), ck.path())) != physics_of(c)) {
     throw InputError(
         fmt::format("{}: the case is no longer the one of checkpoint {} (only time.end and "

@@ -25,6 +25,7 @@ struct RunOptions {
   std::optional<double> end_time;          // run to this time instead of time.end [s]
   std::optional<std::uint64_t> max_steps;  // stop after this many steps (a resumed run: more steps)
   bool overwrite = false;                  // allow a directory that holds an earlier run
+  bool any_build = false;                  // resume a checkpoint of another build (not bit-exact)
   std::FILE* console = stderr;             // progress and messages; nullptr = silent
 };
 

@@ -122,6 +122,9 @@ grep -q "2 threads" "$work/run/log.txt" || { echo "FAIL: thread count not logged
 expect 2 "^wavesph: error: --end-time = 0.001 s is before the time of the checkpoint .*checkpoint_0*20.h5 \(t = " -- \
   "$exe" resume "$work/run" --end-time 0.001
 one_line
+# --any-build takes this build's own checkpoint as it is: no warning (another build's: tests/io/test_checkpoint.cpp).
+expect 0 "results in" -- "$exe" resume "$work/run" --any-build --max-steps 5
+grep -q "was written by build" "$work/run/log.txt" && { echo "FAIL: --any-build warned of this build's checkpoint"; fail=1; }
 head -1 "$work/run/series/diagnostics.csv" | grep -q "^t,step,dt,n_fluid,n_wall,mass,e_kin,e_pot,rho_min,rho_max,n_lost" \
   || { echo "FAIL: diagnostics header"; fail=1; }
 # A flume run writes the paddle and gauge series.

@@ -132,6 +132,30 @@ TEST(Checkpoint, AnotherBuildIsRefusedAsIncompatible) {
   EXPECT_EQ(list_checkpoints(dir).size(), 1u);  // not set aside: it is not damaged
 }
 
+TEST(Checkpoint, AnotherBuildIsTakenWhenAnyBuildIsAccepted) {
+  const std::string dir = fresh("any_build");
+  Values in;
+  in.clock.t = 0.25;
+  in.times = {1.0 / 7.0};
+  write_checkpoint(
+      dir, 3, some_particles(5), "", [&](StateVisitor& sv) { in.visit(sv); }, 2,
+      CheckpointIdentity{.build = "0123abc Debug"});
+  const Checkpoint c = newest_valid_checkpoint(
+      dir, [](const std::string& w) { ADD_FAILURE() << "warned: " << w; }, BuildCheck::kAny);
+  EXPECT_EQ(c.build(), "0123abc Debug");
+  Values out;
+  c.restore([&](StateVisitor& v) { out.visit(v); });
+  EXPECT_EQ(out.clock.t, in.clock.t);
+  EXPECT_EQ(out.times, in.times);
+  // This build's own checkpoint, newer: what the default check takes.
+  const std::string own = write_checkpoint(
+      dir, 4, some_particles(5), "", [&](StateVisitor& sv) { in.visit(sv); }, 2);
+  const Checkpoint newest =
+      newest_valid_checkpoint(dir, [](const std::string& w) { ADD_FAILURE() << "warned: " << w; });
+  EXPECT_EQ(newest.path(), own);
+  EXPECT_EQ(newest.build(), build_id());
+}
+
 TEST(Checkpoint, AnotherFormatIsRefusedAsIncompatible) {
   const std::string dir = fresh("other_format");
   Values v;
@@ -139,7 +163,9 @@ TEST(Checkpoint, AnotherFormatIsRefusedAsIncompatible) {
       dir, 3, some_particles(2), "", [&](StateVisitor& sv) { v.visit(sv); }, 2,
       CheckpointIdentity{.format = kCheckpointFormat + 1});
   try {
-    newest_valid_checkpoint(dir, [](const std::string& w) { ADD_FAILURE() << "warned: " << w; });
+    // Not even when any build is accepted: another format is another layout.
+    newest_valid_checkpoint(
+        dir, [](const std::string& w) { ADD_FAILURE() << "warned: " << w; }, BuildCheck::kAny);
     ADD_FAILURE() << "a checkpoint of another format was taken";
   } catch (const CheckpointError& e) {
     EXPECT_TRUE(e.incompatible);
