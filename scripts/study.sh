@@ -15,7 +15,8 @@
 # after a checkpoint, and the script with exit status 4. Only one study.sh works in OUT at a time
 # (OUT/.lock, held by the running case too: after a kill -9 of the script its case runs on to its end).
 # A checkpoint resumes only with the build that wrote it: for a study that spans changes to the code,
-# point WAVESPH at a copy of the binary.
+# point WAVESPH at a copy of the binary. (A case caught by a rebuild goes on with
+# `wavesph resume --any-build OUT/caseNN`, no longer the same bits as an uninterrupted run.)
 #
 #
 # On a Slurm cluster (--slurm) the cases run side by side, one task of a job array each (--cpus processors
