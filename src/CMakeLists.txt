@@ -15,6 +15,7 @@ add_library(wavesph_physics
   physics/force_analysis.cpp
   physics/linear_waves.cpp
   physics/second_order_waves.cpp
+  physics/steady_wave.cpp
   physics/piston.cpp
   physics/caisson_force.cpp
   physics/wave_analysis.cpp

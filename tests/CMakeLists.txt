@@ -11,6 +11,7 @@ add_executable(wavesph_unit_tests
   physics/test_linear_waves.cpp
   physics/test_piston.cpp
   physics/test_second_order_waves.cpp
+  physics/test_steady_wave.cpp
   calibration/test_calibrate.cpp
   physics/test_repulsive_wall.cpp
   physics/test_dummy_wall.cpp

@@ -17,6 +17,7 @@
 #include "io/case_file.hpp"
 #include "io/csv_table.hpp"
 #include "io/geometry.hpp"
+#include "physics/steady_wave.hpp"
 #include "physics/wave_analysis.hpp"
 
 namespace fs = std::filesystem;
@@ -295,6 +296,11 @@ void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
     r.incident = whole;
     r.incident_halves = {first, second};
     r.separation_gauges = names;
+    if (const std::optional<SteadyWave> w = steady_wave(r.height, r.period, r.depth, r.gravity)) {
+      r.steady_first_harmonic_share = w->first_harmonic_share();
+    }
+    r.incident_steady_height =
+        steady_wave_height_with_first_harmonic(whole->incident, r.period, r.depth, r.gravity).value_or(kNaN);
   }
 }
 

@@ -166,6 +166,7 @@ int cmd_analyze(const std::vector<std::string>& dirs, const std::string& out, do
 
 struct CalibrateArgs {
   std::optional<double> t_from, t_end, far_wall;
+  std::string measure = "first-harmonic";  // or "crest-to-trough"
   double tolerance = 0.02;
   int runs = 4;
   bool write = false;
@@ -180,6 +181,8 @@ int cmd_calibrate(const std::string& path, std::string out, int threads, const s
   opt.t_from = a.t_from;
   opt.t_end = a.t_end;
   opt.far_wall_x = a.far_wall;
+  opt.measure =
+      a.measure == "crest-to-trough" ? CalibrationMeasure::kCrestToTrough : CalibrationMeasure::kFirstHarmonic;
   opt.tolerance = a.tolerance;
   opt.max_runs = a.runs;
   install_stop_handlers();
@@ -193,9 +196,13 @@ int cmd_calibrate(const std::string& path, std::string out, int threads, const s
   if (!cal.converged) return kExitFailure;
   if (a.write) {
     const CalibrationStep& last = cal.steps.back();
-    write_height_factor(path, cal.factor,
-                        fmt::format("wavesph calibrate: H_I = {:.3f} H at {}, dx = {:g} m", last.incident / cal.height,
-                                    last.gauges, c.sph.dx));
+    write_height_factor(
+        path, cal.factor,
+        fmt::format("wavesph calibrate: H_I = {:.3f} H at {}, dx = {:g} m{}", last.incident / cal.height, last.gauges,
+                    c.sph.dx,
+                    cal.measure == CalibrationMeasure::kCrestToTrough
+                        ? fmt::format(" (crest to trough: H_I sought {:.3f} H)", cal.target / cal.height)
+                        : std::string()));
     fmt::print("wavemaker.height_factor = {:.4f} written into {}\n", cal.factor, path);
   }
   return kExitOk;
@@ -288,7 +295,13 @@ int main(int argc, char** argv) {
   calibrate->add_option("--far-wall", cal.far_wall,
                         "x of the vertical wall that ends the flume without the structure [m] (default: the "
                         "caisson's face)");
-  calibrate->add_option("--tolerance", cal.tolerance, "Accepted |H_I/H − 1|")->capture_default_str();
+  calibrate
+      ->add_option("--measure", cal.measure,
+                   "What is matched to H: first-harmonic (H_I itself), or crest-to-trough (the height of the steady "
+                   "nonlinear wave with H_I's first harmonic: H_I = 2E_1 of the steady wave of height H)")
+      ->check(CLI::IsMember({"first-harmonic", "crest-to-trough"}))
+      ->capture_default_str();
+  calibrate->add_option("--tolerance", cal.tolerance, "Accepted |H_I/target − 1|")->capture_default_str();
   calibrate->add_option("--runs", cal.runs, "At most this many runs")->capture_default_str();
   calibrate->add_flag("--write", cal.write, "Write the factor into the case file's [wavemaker] table");
 

@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "io/report_text.hpp"
 #include "physics/linear_waves.hpp"
+#include "physics/steady_wave.hpp"
 #include "run/run.hpp"
 
 namespace wavesph {
@@ -71,6 +72,19 @@ double next_factor(const std::vector<CalibrationStep>& steps, double target) {
 
 }  // namespace
 
+double calibration_target(const Case& c, CalibrationMeasure measure) {
+  const WavemakerSpec& w = *c.wavemaker;
+  if (measure == CalibrationMeasure::kFirstHarmonic) return w.height;
+  const std::optional<SteadyWave> sw = steady_wave(w.height, w.period, c.depth(), c.gravity);
+  if (!sw) {
+    throw InputError(
+        fmt::format("{}: no steady wave of height {:g} m, period {:g} s in this depth (beyond the "
+                    "breaking limit): no crest-to-trough target",
+                    c.file, w.height, w.period));
+  }
+  return sw->first_harmonic_share() * w.height;
+}
+
 Calibration calibrate(const Case& c, const CalibrateOptions& opt) {
   if (!c.wavemaker) throw InputError(fmt::format("{}: the case has no [wavemaker]: no wave to calibrate", c.file));
   if (c.gauges.size() < 2) {
@@ -84,6 +98,8 @@ Calibration calibrate(const Case& c, const CalibrateOptions& opt) {
   const Case flume = flume_without_structure(c, opt.far_wall_x);
   Calibration cal;
   cal.height = c.wavemaker->height;
+  cal.measure = opt.measure;
+  cal.target = calibration_target(c, opt.measure);
   default_window(flume, opt, cal);
   const std::string flume_toml = resolved_toml(flume);
   double f = c.wavemaker->height_factor;
@@ -120,17 +136,19 @@ Calibration calibrate(const Case& c, const CalibrateOptions& opt) {
     s.wall_seconds = sum.wall_seconds;
     s.dir = ro.out_dir;
     cal.steps.push_back(s);
-    const double ratio = s.incident / cal.height;
+    const double ratio = s.incident / cal.target;
     if (opt.console) {
-      std::fprintf(opt.console, "calibrate: run %d, height factor %.4f: H_I = %.4f m = %.3f H at %s (K_r %.2f)\n", n, f,
-                   s.incident, ratio, s.gauges.c_str(), s.reflection);
+      std::fprintf(
+          opt.console,
+          "calibrate: run %d, height factor %.4f: H_I = %.4f m = %.3f H = %.3f × the target at %s (K_r %.2f)\n", n, f,
+          s.incident, s.incident / cal.height, ratio, s.gauges.c_str(), s.reflection);
     }
     if (std::abs(ratio - 1.0) <= opt.tolerance) {
       cal.converged = true;
       cal.factor = f;
       break;
     }
-    f = next_factor(cal.steps, cal.height);
+    f = next_factor(cal.steps, cal.target);
     cal.factor = f;
     if (f < kMinHeightFactor || f > kMaxHeightFactor) {
       write_table();
@@ -149,13 +167,20 @@ std::string calibration_markdown(const Calibration& cal, const Case& c) {
   s += fmt::format(
       "The flume without its structure (a vertical wall where the structure stands); the incident height H_I "
       "from the first harmonic at the gauges, separated from the reflected wave, over {:g}–{:g} s; target H = "
-      "{:g} m.\n\n",
-      cal.t_from, cal.t_end, cal.height);
-  s += "| run | height factor | H_I [m] | H_I / H | K_r | gauges | wall time [s] |\n|---|---|---|---|---|---|---|\n";
+      "{:g} m, {}.\n\n",
+      cal.t_from, cal.t_end, cal.height,
+      cal.measure == CalibrationMeasure::kFirstHarmonic
+          ? std::string("matched by H_I itself (`--measure first-harmonic`)")
+          : fmt::format("matched from crest to trough (`--measure crest-to-trough`): H_I sought = {:.4f} m, the first "
+                        "harmonic of the steady wave of height H ({:.4f} H; physics/steady_wave.hpp)",
+                        cal.target, cal.target / cal.height));
+  s += "| run | height factor | H_I [m] | H_I / H | H_I / target | K_r | gauges | wall time [s] |\n"
+       "|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < cal.steps.size(); ++i) {
     const CalibrationStep& st = cal.steps[i];
-    s += fmt::format("| {} | {:.4f} | {:.4f} | {:.3f} | {:.2f} | {} | {:.0f} |\n", i + 1, st.factor, st.incident,
-                     st.incident / cal.height, st.reflection, st.gauges, st.wall_seconds);
+    s += fmt::format("| {} | {:.4f} | {:.4f} | {:.3f} | {:.3f} | {:.2f} | {} | {:.0f} |\n", i + 1, st.factor,
+                     st.incident, st.incident / cal.height, st.incident / cal.target, st.reflection, st.gauges,
+                     st.wall_seconds);
   }
   s += cal.converged
            ? fmt::format(

@@ -20,13 +20,20 @@
 
 namespace wavesph {
 
+// What the calibration matches to the target height H: the incident first harmonic H_I itself, or the
+// crest-to-trough height of the steady nonlinear wave with H_I's first harmonic (physics/steady_wave.hpp) —
+// a laboratory's measure, which for a steep wave asks for H_I = 2E_1 of the steady wave of height H
+// (0.93 H for case 8's wave) rather than H.
+enum class CalibrationMeasure { kFirstHarmonic, kCrestToTrough };
+
 struct CalibrateOptions {
   std::string out_dir;               // one run per step in DIR/step_N, the table in DIR/calibration.md
   int threads = 0;                   // 0 = OpenMP's default
   std::optional<double> t_from;      // the analysis window [t_from, end]; default: the wave established at the
   std::optional<double> t_end;       // gauges (ramp + x/C_g + 2T) and six periods after it [s]
   std::optional<double> far_wall_x;  // the calibration flume's far wall (default: the caisson's face) [m]
-  double tolerance = 0.02;           // |H_I/H − 1| accepted [-]
+  CalibrationMeasure measure = CalibrationMeasure::kFirstHarmonic;
+  double tolerance = 0.02;  // |H_I/target − 1| accepted [-]
   int max_runs = 4;
   std::FILE* console = stderr;  // the runs' progress and the steps; nullptr = silent
 };
@@ -42,12 +49,18 @@ struct CalibrationStep {
 
 struct Calibration {
   double height = 0;  // the target H [m]
+  CalibrationMeasure measure = CalibrationMeasure::kFirstHarmonic;
+  double target = 0;  // the H_I sought: H, or 2E_1 of the steady wave of height H [m]
   double t_from = 0, t_end = 0;
   std::vector<CalibrationStep> steps;
   double factor = 1;       // the last step's factor when converged, else the next one to try [-]
   bool converged = false;  // the last step's H_I is within the tolerance
   bool stopped = false;    // a signal or DIR/stop ended a run: the steps before it only
 };
+
+// The first harmonic H_I that the calibration seeks for the target height H of `c`'s wavemaker [m].
+// Throws InputError where no steady wave has that height (beyond the breaking limit).
+double calibration_target(const Case& c, CalibrationMeasure measure);
 
 // Runs the calibration of `c` (a case with a wavemaker and gauges in front of the structure); a run stopped
 // by a signal ends it (Calibration::stopped, the table not written). Throws

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "physics/second_order_waves.hpp"
+#include "physics/steady_wave.hpp"
 
 namespace wavesph {
 namespace {
@@ -67,6 +68,16 @@ std::string breakwater_json(const BreakwaterAssessment& a, const FormulasOptions
   return r;
 }
 
+// The steady nonlinear wave of the case's height (physics/steady_wave.hpp), null beyond the breaking limit.
+std::string steady_wave_json(const LinearWave& w, double g) {
+  const std::optional<SteadyWave> sw = steady_wave(w.height, w.period, w.depth, g);
+  if (!sw) return "null";
+  return fmt::format(
+      "{{\"L\": {:.17g}, \"celerity\": {:.17g}, \"crest\": {:.17g}, \"trough\": {:.17g}, "
+      "\"first_harmonic_share\": {:.17g}}}",
+      sw->length, sw->celerity, sw->crest, sw->trough, sw->first_harmonic_share());
+}
+
 }  // namespace
 
 std::string formulas_text(const PistonParams& p, const std::optional<BreakwaterSection>& breakwater,
@@ -86,6 +97,15 @@ std::string formulas_text(const PistonParams& p, const std::optional<BreakwaterS
       "amplitude X2 = {:.5f} m ({})\n",
       stokes_second_harmonic(w), stokes_second_harmonic(w) / (0.5 * w.height), madsen_second_order_amplitude(w),
       p.order == 2 ? "generated: wavemaker.order = 2" : "not generated: wavemaker.order = 1");
+  if (const std::optional<SteadyWave> sw = steady_wave(w.height, w.period, w.depth, p.g)) {
+    s += fmt::format(
+        "steady wave     L = {:.5f} m, c = {:.5f} m/s, crest {:+.5f} m, trough {:+.5f} m; its first harmonic "
+        "2E_1 = {:.4f} H (Fourier approximation, no mean mass flux: what a first-harmonic H_I of a correct "
+        "wave is)\n",
+        sw->length, sw->celerity, sw->crest, sw->trough, sw->first_harmonic_share());
+  } else {
+    s += "steady wave     none of this height, period and depth (beyond the breaking limit)\n";
+  }
   if (breakwater) s += breakwater_text(*breakwater, assess(p, *breakwater, opt), opt);
   return s;
 }
@@ -97,9 +117,9 @@ std::string formulas_json(const PistonParams& p, const std::optional<BreakwaterS
       "{{\"height\": {:.17g}, \"period\": {:.17g}, \"depth\": {:.17g}, \"omega\": {:.17g}, \"L\": {:.17g}, "
       "\"k\": {:.17g}, \"kd\": {:.17g}, \"celerity\": {:.17g}, \"group_velocity\": {:.17g}, \"stroke\": {:.17g}, "
       "\"paddle_amplitude\": {:.17g}, \"second_harmonic\": {:.17g}, \"madsen_amplitude\": {:.17g}, "
-      "\"order\": {}{}}}\n",
+      "\"order\": {}, \"steady_wave\": {}{}}}\n",
       w.height, w.period, w.depth, w.omega, w.length, w.k, w.kd, w.celerity, w.group_velocity, w.stroke, 0.5 * w.stroke,
-      stokes_second_harmonic(w), madsen_second_order_amplitude(w), p.order,
+      stokes_second_harmonic(w), madsen_second_order_amplitude(w), p.order, steady_wave_json(w, p.g),
       breakwater ? breakwater_json(assess(p, *breakwater, opt), opt) : std::string());
 }
 

@@ -88,6 +88,21 @@ std::string calibration_sentence(const RunAnalysis& r) {
                      r.height_factor);
 }
 
+// H_I beside the steady nonlinear wave: the first harmonic a correct wave of the target height has, and the
+// crest-to-trough height of the steady wave with H_I's first harmonic.
+std::string steady_wave_sentence(const RunAnalysis& r) {
+  if (!std::isfinite(r.steady_first_harmonic_share)) return {};
+  std::string s = fmt::format(
+      " The steady wave of height H (Fourier approximation of the stream function, Rienecker & Fenton 1981) "
+      "has a first harmonic of {:.3f} H",
+      r.steady_first_harmonic_share);
+  if (std::isfinite(r.incident_steady_height)) {
+    s += fmt::format("; the steady wave whose first harmonic is H_I is {} m from crest to trough, {:.2f} × the target",
+                     num(r.incident_steady_height, 4), r.incident_steady_height / r.height);
+  }
+  return s + ".";
+}
+
 // The wave heights at the gauges and the incident and reflected waves (a run with a wavemaker).
 std::string gauges_markdown(const RunAnalysis& r) {
   std::string s = "## Wave heights at the gauges (zero up-crossing)\n\n";
@@ -110,8 +125,8 @@ std::string gauges_markdown(const RunAnalysis& r) {
       s += fmt::format(
           "\nHeight reaching the structure: the incident H_I = {} m, {:.2f} × the target (a "
           "first-harmonic height). The zero-crossing heights above hold the reflected wave too, and "
-          "near a node of the standing wave a gauge counts two waves a period.{}\n\n",
-          num(w.incident, 4), w.incident / r.height, calibration_sentence(r));
+          "near a node of the standing wave a gauge counts two waves a period.{}{}\n\n",
+          num(w.incident, 4), w.incident / r.height, steady_wave_sentence(r), calibration_sentence(r));
     } else {
       s += fmt::format("\nIncident and reflected waves not separated: {}.\n", r.separation_note);
       if (r.structure_gauge) {
@@ -308,6 +323,8 @@ std::string run_json(const RunAnalysis& r) {
   j.end_array();
   if (r.incident) {
     j.field("H_I", r.incident->incident).field("H_R", r.incident->reflected).field("K_r", r.incident->coefficient);
+    j.field("first_harmonic_share_of_steady_wave", r.steady_first_harmonic_share)
+        .field("H_I_steady_crest_to_trough", r.incident_steady_height);
     j.begin_array("H_I_halves").item(r.incident_halves[0]).item(r.incident_halves[1]).end_array();
   } else {
     j.field("note", r.separation_note);

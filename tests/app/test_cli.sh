@@ -29,6 +29,11 @@ expect 0 "--far-wall" -- "$exe" calibrate --help
 expect 2 "no \[wavemaker\]: no wave to calibrate" -- "$exe" calibrate "$src/cases/dam_break.toml" -o "$work/cal"
 expect 2 "gauge SL3 at x = 3.94 m is not in front of the calibration flume's far wall" -- \
   "$exe" calibrate "$src/cases/breakwater/demo.toml" --far-wall 3.9 -o "$work/cal"
+expect 2 "--measure: frob not in \{first-harmonic,crest-to-trough\}" -- \
+  "$exe" calibrate "$src/cases/breakwater/demo.toml" --measure frob -o "$work/cal"
+# The steady nonlinear wave beside linear theory: case 8's first harmonic is 0.9313 of its height.
+expect 0 "its first harmonic 2E_1 = 0.9313 H" -- "$exe" formulas "$src/cases/breakwater/case08.toml"
+expect 0 '"first_harmonic_share": 0.9313' -- "$exe" formulas "$src/cases/breakwater/case08.toml" --json
 expect 2 "wavemaker.height_factor: must be in \[0.5, 2\]" -- "$exe" check "$src/cases/flume.toml" --set wavemaker.height_factor=3
 expect 0 "paddle height factor 1.2000: it makes 0.12 m" -- "$exe" check "$src/cases/flume.toml" --set wavemaker.height_factor=1.2
 expect 2 "no \[wavemaker\]" -- "$exe" formulas "$src/cases/dam_break.toml"

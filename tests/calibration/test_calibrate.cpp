@@ -51,6 +51,17 @@ TEST(FlumeWithoutStructure, TheStructureGivesWayToAWallAtItsFace) {
   EXPECT_EQ(flume_without_structure(flume).walls.size(), flume.walls.size());
 }
 
+TEST(CalibrationTarget, TheFirstHarmonicOrTheSteadyWavesShareOfIt) {
+  const Case c = load_case(case_path("breakwater/demo.toml"));  // case 8's wave: H = 0.12 m, T = 1.3 s, d = 0.326 m
+  EXPECT_EQ(calibration_target(c, CalibrationMeasure::kFirstHarmonic), 0.12);
+  // From crest to trough: the first harmonic of the steady wave of height H, 0.9313 H
+  // (tests/physics/test_steady_wave.cpp).
+  EXPECT_NEAR(calibration_target(c, CalibrationMeasure::kCrestToTrough), 0.9313 * 0.12, 1e-5);
+  // A gentler wave's share is nearer 1 (case 10's, H = 0.06 m: 0.984).
+  const Case gentle = load_case(case_path("breakwater/demo.toml"), {"wavemaker.height=0.06"});
+  EXPECT_NEAR(calibration_target(gentle, CalibrationMeasure::kCrestToTrough) / 0.06, 0.9836, 5e-4);
+}
+
 class WriteHeightFactor : public ::testing::Test {
  protected:
   void SetUp() override {
