@@ -437,12 +437,12 @@ std::optional<FormulaComparison> breakwater_formulas(const RunAnalysis& r) {
 }
 
 double RunAnalysis::structure_height() const {
-  if (incident) return incident->incident;
+  if (incident) return std::isfinite(incident_steady_height) ? incident_steady_height : incident->incident;
   return structure_gauge ? gauges[*structure_gauge].mean : kNaN;
 }
 
 std::string RunAnalysis::structure_height_method() const {
-  if (incident) return "incident";
+  if (incident) return std::isfinite(incident_steady_height) ? "incident" : "incident_first_harmonic";
   return structure_gauge ? "gauge" : "none";
 }
 

@@ -180,10 +180,12 @@ struct RunAnalysis {
   std::vector<std::string> warnings;  // the monitor's events and what the series lack (gaps), one line each,
                                       // "FILE:LINE: …"
 
-  // The measured height reaching the structure [m]: the incident height when the waves are separated,
-  // else the zero-crossing height at the structure's gauge (NaN without gauges).
+  // The measured height reaching the structure [m], a crest-to-trough height as the formulas take it: when
+  // the waves are separated, that of the steady wave whose first harmonic is H_I (incident_steady_height;
+  // H_I itself where no steady wave has it), else the zero-crossing height at the structure's gauge (NaN
+  // without gauges).
   double structure_height() const;
-  // How structure_height() was measured: "incident", "gauge" or "none".
+  // How structure_height() was measured: "incident", "incident_first_harmonic", "gauge" or "none".
   std::string structure_height_method() const;
 };
 

@@ -22,6 +22,7 @@
 #include "io/csv_series.hpp"
 #include "io/run_report.hpp"
 #include "physics/linear_waves.hpp"
+#include "physics/steady_wave.hpp"
 
 namespace fs = std::filesystem;
 
@@ -107,8 +108,16 @@ TEST(AnalyzeRun, ForceMaximaHeightsOvertoppingAndPressureOfASyntheticRun) {
   EXPECT_NEAR(r.incident->coefficient, kReflected / kIncident, 1e-8);
   EXPECT_NEAR(r.incident_halves[0], 2 * kIncident, 1e-9);
   EXPECT_NEAR(r.incident_halves[1], 2 * kIncident, 1e-9);
-  EXPECT_DOUBLE_EQ(r.structure_height(), r.incident->incident);
+  // The height reaching the structure is the steady wave's (crest to trough) whose first harmonic is H_I:
+  // higher than H_I, and its first harmonic H_I.
+  EXPECT_DOUBLE_EQ(r.structure_height(), r.incident_steady_height);
   EXPECT_EQ(r.structure_height_method(), "incident");
+  EXPECT_GT(r.structure_height(), r.incident->incident);
+  const std::optional<SteadyWave> steady = steady_wave(r.structure_height(), kT, r.depth, r.gravity);
+  ASSERT_TRUE(steady);
+  EXPECT_NEAR(2 * steady->harmonics[0], r.incident->incident, 1e-9);
+  EXPECT_NEAR(r.steady_first_harmonic_share, steady_wave(r.height, kT, r.depth, r.gravity)->first_harmonic_share(),
+              1e-12);
 
   ASSERT_TRUE(r.has_overtopping);
   double expected = 0;
