@@ -97,8 +97,10 @@ std::string steady_wave_sentence(const RunAnalysis& r) {
       "has a first harmonic of {:.3f} H",
       r.steady_first_harmonic_share);
   if (std::isfinite(r.incident_steady_height)) {
-    s += fmt::format("; the steady wave whose first harmonic is H_I is {} m from crest to trough, {:.2f} × the target",
-                     num(r.incident_steady_height, 4), r.incident_steady_height / r.height);
+    s += fmt::format(
+        "; the steady wave whose first harmonic is H_I is {} m from crest to trough, {:.2f} × the target (the "
+        "measured height the formulas and the sweep take)",
+        num(r.incident_steady_height, 4), r.incident_steady_height / r.height);
   }
   return s + ".";
 }
