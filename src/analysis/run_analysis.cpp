@@ -442,7 +442,7 @@ double RunAnalysis::structure_height() const {
 }
 
 std::string RunAnalysis::structure_height_method() const {
-  if (incident) return std::isfinite(incident_steady_height) ? "incident" : "incident_first_harmonic";
+  if (incident) return std::isfinite(incident_steady_height) ? "incident_steady" : "incident";
   return structure_gauge ? "gauge" : "none";
 }
 

@@ -185,7 +185,8 @@ struct RunAnalysis {
   // H_I itself where no steady wave has it), else the zero-crossing height at the structure's gauge (NaN
   // without gauges).
   double structure_height() const;
-  // How structure_height() was measured: "incident", "incident_first_harmonic", "gauge" or "none".
+  // How structure_height() was measured: "incident_steady" (the steady wave's height of H_I), "incident"
+  // (H_I itself), "gauge" or "none".
   std::string structure_height_method() const;
 };
 

@@ -164,9 +164,16 @@ int cmd_analyze(const std::vector<std::string>& dirs, const std::string& out, do
   return kExitOk;
 }
 
+// The names `calibrate --measure` takes.
+std::vector<std::string> measure_names() {
+  std::vector<std::string> names;
+  for (const auto& m : kCalibrationMeasures) names.emplace_back(m.first);
+  return names;
+}
+
 struct CalibrateArgs {
   std::optional<double> t_from, t_end, far_wall;
-  std::string measure = "first-harmonic";  // or "crest-to-trough"
+  std::string measure{calibration_measure_name(CalibrationMeasure::kFirstHarmonic)};  // kCalibrationMeasures
   double tolerance = 0.02;
   int runs = 4;
   bool write = false;
@@ -299,7 +306,7 @@ int main(int argc, char** argv) {
       ->add_option("--measure", cal.measure,
                    "What is matched to H: first-harmonic (H_I itself), or crest-to-trough (the height of the steady "
                    "nonlinear wave with H_I's first harmonic: H_I = 2E_1 of the steady wave of height H)")
-      ->check(CLI::IsMember({"first-harmonic", "crest-to-trough"}))
+      ->check(CLI::IsMember(measure_names()))
       ->capture_default_str();
   calibrate->add_option("--tolerance", cal.tolerance, "Accepted |H_I/target − 1|")->capture_default_str();
   calibrate->add_option("--runs", cal.runs, "At most this many runs")->capture_default_str();

@@ -72,21 +72,29 @@ double next_factor(const std::vector<CalibrationStep>& steps, double target) {
 
 }  // namespace
 
+std::string_view calibration_measure_name(CalibrationMeasure m) {
+  for (const auto& [name, measure] : kCalibrationMeasures) {
+    if (measure == m) return name;
+  }
+  return "?";
+}
+
 double calibration_target(const Case& c, CalibrationMeasure measure) {
+  if (!c.wavemaker) throw InputError(fmt::format("{}: the case has no [wavemaker]: no wave to calibrate", c.file));
   const WavemakerSpec& w = *c.wavemaker;
   if (measure == CalibrationMeasure::kFirstHarmonic) return w.height;
   const std::optional<SteadyWave> sw = steady_wave(w.height, w.period, c.depth(), c.gravity);
   if (!sw) {
     throw InputError(
-        fmt::format("{}: no steady wave of height {:g} m, period {:g} s in this depth (beyond the "
-                    "breaking limit): no crest-to-trough target",
+        fmt::format("{}: no steady wave of height {:g} m and period {:g} s converges in this depth (at or "
+                    "beyond the breaking limit): no crest-to-trough target",
                     c.file, w.height, w.period));
   }
   return sw->first_harmonic_share() * w.height;
 }
 
 Calibration calibrate(const Case& c, const CalibrateOptions& opt) {
-  if (!c.wavemaker) throw InputError(fmt::format("{}: the case has no [wavemaker]: no wave to calibrate", c.file));
+  const double target = calibration_target(c, opt.measure);  // refuses a case without a wavemaker
   if (c.gauges.size() < 2) {
     throw InputError(
         fmt::format("{}: calibration needs at least two gauges where the structure stands (SL1, SL2 "
@@ -99,7 +107,7 @@ Calibration calibrate(const Case& c, const CalibrateOptions& opt) {
   Calibration cal;
   cal.height = c.wavemaker->height;
   cal.measure = opt.measure;
-  cal.target = calibration_target(c, opt.measure);
+  cal.target = target;
   default_window(flume, opt, cal);
   const std::string flume_toml = resolved_toml(flume);
   double f = c.wavemaker->height_factor;
@@ -170,10 +178,10 @@ std::string calibration_markdown(const Calibration& cal, const Case& c) {
       "{:g} m, {}.\n\n",
       cal.t_from, cal.t_end, cal.height,
       cal.measure == CalibrationMeasure::kFirstHarmonic
-          ? std::string("matched by H_I itself (`--measure first-harmonic`)")
-          : fmt::format("matched from crest to trough (`--measure crest-to-trough`): H_I sought = {:.4f} m, the first "
+          ? fmt::format("matched by H_I itself (`--measure {}`)", calibration_measure_name(cal.measure))
+          : fmt::format("matched from crest to trough (`--measure {}`): H_I sought = {:.4f} m, the first "
                         "harmonic of the steady wave of height H ({:.4f} H; physics/steady_wave.hpp)",
-                        cal.target, cal.target / cal.height));
+                        calibration_measure_name(cal.measure), cal.target, cal.target / cal.height));
   s += "| run | height factor | H_I [m] | H_I / H | H_I / target | K_r | gauges | wall time [s] |\n"
        "|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < cal.steps.size(); ++i) {

@@ -11,9 +11,12 @@
 // that of a wave that was higher, and every report says the factor was used.
 #pragma once
 
+#include <array>
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "io/case_file.hpp"
@@ -25,6 +28,12 @@ namespace wavesph {
 // a laboratory's measure, which for a steep wave asks for H_I = 2E_1 of the steady wave of height H
 // (0.93 H for case 8's wave) rather than H.
 enum class CalibrationMeasure { kFirstHarmonic, kCrestToTrough };
+// Their names on the command line (`calibrate --measure NAME`).
+inline constexpr std::array<std::pair<std::string_view, CalibrationMeasure>, 2> kCalibrationMeasures{{
+    {"first-harmonic", CalibrationMeasure::kFirstHarmonic},
+    {"crest-to-trough", CalibrationMeasure::kCrestToTrough},
+}};
+std::string_view calibration_measure_name(CalibrationMeasure m);
 
 struct CalibrateOptions {
   std::string out_dir;               // one run per step in DIR/step_N, the table in DIR/calibration.md

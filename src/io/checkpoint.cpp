@@ -139,7 +139,7 @@ std::string write_checkpoint(const std::string& dir, std::uint64_t step, const P
   w.array<std::uint8_t>("case", bytes_of(case_text));
   s.for_each_field([&](std::string_view name, const auto& f, unsigned flags) {
     using T = typename std::decay_t<decltype(f)>::value_type;
-    if (flags & kState) w.array<T>(fmt::format("particles/{}", name), f);
+    if ((flags & kState) && name != identity.omit_field) w.array<T>(fmt::format("particles/{}", name), f);
   });
   visit(w);
   w.commit();  // to .tmp, fsync, rename, fsync of the directory
@@ -178,7 +178,9 @@ class CheckpointReader {
   template <class T>
   std::vector<T> array(const std::string& name) const {
     Handle ds{H5Dopen2(file_, name.c_str(), H5P_DEFAULT), H5Dclose};
-    if (ds.id < 0) fail(fmt::format("no dataset '{}'", name), false);
+    // The whole file passed its check: a dataset it lacks is another layout's, not damage (a checkpoint of
+    // another build taken with BuildCheck::kAny is then refused, not set aside as damaged).
+    if (ds.id < 0) fail(fmt::format("no dataset '{}' (written by another layout?)", name), true);
     Handle space{H5Dget_space(ds.id), H5Sclose};
     hsize_t n = 0;
     if (H5Sget_simple_extent_ndims(space.id) != 1 || H5Sget_simple_extent_dims(space.id, &n, nullptr) < 0) {

@@ -21,6 +21,7 @@
 #include <map>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.hpp"
@@ -45,10 +46,12 @@ using StateVisit = std::function<void(StateVisitor&)>;
 // Writes DIR/checkpoints/checkpoint_<step>.h5 (see above) and returns its path. Throws OutputError with
 // the cause (e.g. "No space left on device"); the temporary file is removed and earlier checkpoints are
 // untouched.
-// What a checkpoint says wrote it; another than this build's only in the tests of the refusal.
+// What a checkpoint says wrote it; another than this build's only in the tests of the refusal (and, with
+// `omit_field`, of a layout without one of this build's particle fields).
 struct CheckpointIdentity {
   std::string build = build_id();
   std::uint64_t format = kCheckpointFormat;
+  std::string_view omit_field = {};
 };
 std::string write_checkpoint(const std::string& dir, std::uint64_t step, const Particles& s,
                              const std::string& case_text, const StateVisit& visit, int keep,

@@ -68,7 +68,8 @@ std::string breakwater_json(const BreakwaterAssessment& a, const FormulasOptions
   return r;
 }
 
-// The steady nonlinear wave of the case's height (physics/steady_wave.hpp), null beyond the breaking limit.
+// The steady nonlinear wave of the case's height (physics/steady_wave.hpp), null where none converges (at or beyond the
+// breaking limit).
 std::string steady_wave_json(const LinearWave& w, double g) {
   const std::optional<SteadyWave> sw = steady_wave(w.height, w.period, w.depth, g);
   if (!sw) return "null";
@@ -104,7 +105,7 @@ std::string formulas_text(const PistonParams& p, const std::optional<BreakwaterS
         "wave is)\n",
         sw->length, sw->celerity, sw->crest, sw->trough, sw->first_harmonic_share());
   } else {
-    s += "steady wave     none of this height, period and depth (beyond the breaking limit)\n";
+    s += "steady wave     none converges for this height, period and depth (at or beyond the breaking limit)\n";
   }
   if (breakwater) s += breakwater_text(*breakwater, assess(p, *breakwater, opt), opt);
   return s;

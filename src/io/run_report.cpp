@@ -91,18 +91,22 @@ std::string calibration_sentence(const RunAnalysis& r) {
 // H_I beside the steady nonlinear wave: the first harmonic a correct wave of the target height has, and the
 // crest-to-trough height of the steady wave with H_I's first harmonic.
 std::string steady_wave_sentence(const RunAnalysis& r) {
-  if (!std::isfinite(r.steady_first_harmonic_share)) return {};
-  std::string s = fmt::format(
-      " The steady wave of height H (Fourier approximation of the stream function, Rienecker & Fenton 1981) "
-      "has a first harmonic of {:.3f} H",
-      r.steady_first_harmonic_share);
+  std::string s;
+  if (std::isfinite(r.steady_first_harmonic_share)) {
+    s += fmt::format(
+        " The steady wave of height H (Fourier approximation of the stream function, Rienecker & Fenton 1981) "
+        "has a first harmonic of {:.3f} H.",
+        r.steady_first_harmonic_share);
+  }
   if (std::isfinite(r.incident_steady_height)) {
     s += fmt::format(
-        "; the steady wave whose first harmonic is H_I is {} m from crest to trough, {:.2f} × the target (the "
-        "measured height the formulas and the sweep take)",
+        " The steady wave whose first harmonic is H_I is {} m from crest to trough, {:.2f} × the target: the "
+        "measured height the formulas and the sweep take.",
         num(r.incident_steady_height, 4), r.incident_steady_height / r.height);
+  } else {
+    s += " No steady wave has H_I as its first harmonic: the formulas and the sweep take H_I itself.";
   }
-  return s + ".";
+  return s;
 }
 
 // The wave heights at the gauges and the incident and reflected waves (a run with a wavemaker).

@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 #include <vector>
 
-#include "physics/kernels.hpp"
 #include "physics/linear_waves.hpp"
 
 namespace wavesph {
 namespace {
+
+constexpr double kPi = std::numbers::pi;
 
 // The unknowns in one vector: k, η_0..η_N, B_1..B_N, U, c, Q, R.
 struct Layout {
@@ -65,6 +67,8 @@ double sum_squares(const Vec& v) {
 }
 
 // Solves a x = b by Gaussian elimination with partial pivoting (a: n × n, row-major; both overwritten).
+// Not Eigen's PartialPivLU or QR: with dynamic sizes under -march=native (AVX-512) GCC 12 reports its
+// vectorised kernels as -Wmaybe-uninitialized, an error in this build; n is 2N + 6 = 54 here.
 Vec solve(std::vector<double>& a, Vec b) {
   const std::size_t n = b.size();
   for (std::size_t c = 0; c < n; ++c) {
@@ -93,6 +97,7 @@ struct Problem {
   Layout l;
   double period, depth, g;
   MeanCurrent current;
+  double c0;  // linear theory's celerity: the equations' scales are c0·d (ψ), g·d (Bernoulli), d, 2π, c0 [m/s]
 
   Vec residual(const Vec& x, double height) const {
     const int n = l.n;
@@ -102,22 +107,22 @@ struct Problem {
     for (int m = 0; m <= n; ++m) {
       const double eta = x[l.eta(m)];
       const SurfaceResidual s = surface_residual(l, x, m * kPi / (n * k), eta, depth, g);
-      res[m] = s.stream;
-      res[n + 1 + m] = s.bernoulli;
+      res[m] = s.stream / (c0 * depth);
+      res[n + 1 + m] = s.bernoulli / (g * depth);
       mean += (m == 0 || m == n ? 0.5 : 1.0) * eta;
     }
-    res[2 * n + 2] = mean / n - depth;
-    res[2 * n + 3] = x[l.eta(0)] - x[l.eta(n)] - height;
-    res[2 * n + 4] = k * x[l.c()] * period - 2.0 * kPi;
-    res[2 * n + 5] = current == MeanCurrent::kNoMassFlux ? x[l.c()] * depth - x[l.q()] : x[l.c()] - x[l.u()];
+    res[2 * n + 2] = (mean / n - depth) / depth;
+    res[2 * n + 3] = (x[l.eta(0)] - x[l.eta(n)] - height) / depth;
+    res[2 * n + 4] = (k * x[l.c()] * period - 2.0 * kPi) / (2.0 * kPi);
+    res[2 * n + 5] =
+        current == MeanCurrent::kNoMassFlux ? (x[l.c()] * depth - x[l.q()]) / (c0 * depth) : (x[l.c()] - x[l.u()]) / c0;
     return res;
   }
 
   // Newton's method, the Jacobian by central differences scaled to each unknown, the step halved while the
-  // residual grows; converged when every equation holds to 1e-11 of its scale (the unknowns are O(1) in SI
-  // units for laboratory waves).
+  // residual grows; converged when every equation holds to 1e-12 of its scale.
   bool newton(Vec& x, double height, const Vec& scale) const {
-    constexpr double kTolerance = 1e-11;
+    constexpr double kTolerance = 1e-12;
     Vec r = residual(x, height);
     const std::size_t size = x.size();
     std::vector<double> jac(size * size);
@@ -153,11 +158,11 @@ struct Problem {
 std::optional<SteadyWave> steady_wave(double height, double period, double depth, double g, int order,
                                       MeanCurrent current) {
   if (!(height > 0 && period > 0 && depth > 0 && order >= 2)) return std::nullopt;
-  const Problem p{{order}, period, depth, g, current};
-  const Layout& l = p.l;
   const int n = order;
   const double omega = 2.0 * kPi / period;
   const double k0 = wave_number(omega, depth, g), c0 = omega / k0;
+  const Problem p{{order}, period, depth, g, current, c0};
+  const Layout& l = p.l;
   // The height in steps, finer for steeper waves (Newton's basin shrinks towards the breaking limit):
   // the steepness against Miche's limit H/L = 0.142 tanh kd.
   const double steepness = height * k0 / (2.0 * kPi) / (0.142 * std::tanh(k0 * depth));
@@ -169,22 +174,31 @@ std::optional<SteadyWave> steady_wave(double height, double period, double depth
   scale[l.u()] = scale[l.c()] = c0;
   scale[l.q()] = c0 * depth;
   scale[l.r()] = c0 * c0;
-  // Linear theory at the first step's height.
+  // Still water (H = 0), then linear theory at the first step's height; each later step starts from the
+  // last two solutions extrapolated in H.
+  Vec previous(size, 0.0);
+  previous[0] = k0;
+  for (int m = 0; m <= n; ++m) previous[l.eta(m)] = depth;
+  previous[l.u()] = previous[l.c()] = c0;
+  previous[l.q()] = c0 * depth;
+  previous[l.r()] = 0.5 * c0 * c0 + g * depth;
   const double h0 = height / steps;
-  Vec x(size, 0.0);
-  x[0] = k0;
+  Vec x = previous;
   for (int m = 0; m <= n; ++m) x[l.eta(m)] = depth + 0.5 * h0 * std::cos(m * kPi / n);
   x[l.b(1)] = 0.5 * h0 * c0 / std::tanh(k0 * depth);
-  x[l.u()] = x[l.c()] = c0;
-  x[l.q()] = c0 * depth;
-  x[l.r()] = 0.5 * c0 * c0 + g * depth;
-  Vec previous;
   for (int s = 1; s <= steps; ++s) {
     Vec guess = x;
-    for (std::size_t i = 0; i < previous.size(); ++i) guess[i] = 2.0 * x[i] - previous[i];  // extrapolated in H
+    if (s > 1) {
+      for (std::size_t i = 0; i < size; ++i) guess[i] = 2.0 * x[i] - previous[i];
+    }
     if (!p.newton(guess, height * s / steps, scale)) return std::nullopt;
     previous = x;
     x = guess;
+  }
+  // A wave: the surface above the bed and falling from crest to trough (Newton's method can also land on
+  // spurious solutions near the breaking limit).
+  for (int m = 0; m <= n; ++m) {
+    if (!(x[l.eta(m)] > 0) || (m > 0 && !(x[l.eta(m)] <= x[l.eta(m - 1)]))) return std::nullopt;
   }
   SteadyWave w;
   w.height = height;
@@ -221,10 +235,12 @@ std::optional<double> steady_wave_height_with_first_harmonic(double first_harmon
   std::optional<double> f0 = f(h0);
   if (!f0) return std::nullopt;
   double h1 = first_harmonic * first_harmonic / (first_harmonic + *f0);  // target / share(target)
+  // Converged when the first harmonic is matched to 1e-10 or the height moves by less than 1e-12 of itself
+  // (the solutions hold their equations to 1e-12).
   for (int it = 0; it < 30; ++it) {
     const std::optional<double> f1 = f(h1);
     if (!f1) return std::nullopt;
-    if (std::abs(*f1) < 1e-12 * first_harmonic) return h1;
+    if (std::abs(*f1) < 1e-10 * first_harmonic || std::abs(h1 - h0) < 1e-12 * h1) return h1;
     const double h2 = h1 - *f1 * (h1 - h0) / (*f1 - *f0);
     h0 = h1;
     f0 = f1;

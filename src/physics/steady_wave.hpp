@@ -37,8 +37,8 @@ struct SteadyWave {
 
 inline constexpr int kSteadyWaveOrder = 24;  // Fourier terms N: case 8's 2E_1/H is the same to 1e-6 from N = 12
 
-// The steady wave, or none where Newton's method does not converge (a height beyond the breaking limit
-// for this period and depth).
+// The steady wave, or none where Newton's method does not converge to a surface that falls from crest to
+// trough (a height at or beyond the breaking limit for this period and depth), or order < 2.
 std::optional<SteadyWave> steady_wave(double height, double period, double depth, double g,
                                       int order = kSteadyWaveOrder, MeanCurrent current = MeanCurrent::kNoMassFlux);
 

@@ -111,7 +111,7 @@ TEST(AnalyzeRun, ForceMaximaHeightsOvertoppingAndPressureOfASyntheticRun) {
   // The height reaching the structure is the steady wave's (crest to trough) whose first harmonic is H_I:
   // higher than H_I, and its first harmonic H_I.
   EXPECT_DOUBLE_EQ(r.structure_height(), r.incident_steady_height);
-  EXPECT_EQ(r.structure_height_method(), "incident");
+  EXPECT_EQ(r.structure_height_method(), "incident_steady");
   EXPECT_GT(r.structure_height(), r.incident->incident);
   const std::optional<SteadyWave> steady = steady_wave(r.structure_height(), kT, r.depth, r.gravity);
   ASSERT_TRUE(steady);

@@ -156,6 +156,26 @@ TEST(Checkpoint, AnotherBuildIsTakenWhenAnyBuildIsAccepted) {
   EXPECT_EQ(newest.build(), build_id());
 }
 
+TEST(Checkpoint, AnotherBuildsLayoutIsRefusedNotSetAsideAsDamaged) {
+  // Another build that has one particle field fewer but the same format number: taken with kAny, its
+  // checkpoint is whole (it passes the file's check) and lacks a dataset — an incompatibility, so it is
+  // neither taken nor renamed *.damaged.
+  const std::string dir = fresh("other_layout");
+  Values v;
+  write_checkpoint(
+      dir, 3, some_particles(2), "", [&](StateVisitor& sv) { v.visit(sv); }, 2,
+      CheckpointIdentity{.build = "0123abc Debug", .omit_field = "vx"});
+  try {
+    newest_valid_checkpoint(
+        dir, [](const std::string& w) { ADD_FAILURE() << "warned: " << w; }, BuildCheck::kAny);
+    ADD_FAILURE() << "a checkpoint without particles/vx was taken";
+  } catch (const CheckpointError& e) {
+    EXPECT_TRUE(e.incompatible) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no dataset 'particles/vx'"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(list_checkpoints(dir).size(), 1u);
+}
+
 TEST(Checkpoint, AnotherFormatIsRefusedAsIncompatible) {
   const std::string dir = fresh("other_format");
   Values v;

@@ -61,7 +61,8 @@ TEST(AnalyzeRunReport, WritesTheReportFiles) {
   EXPECT_NE(json.find("\"formulas\": null"), std::string::npos);
   EXPECT_NE(json.find("\"breakwater\": null"), std::string::npos);
   EXPECT_NE(json.find("\"separated\": true"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"method\": \"incident\""), std::string::npos);
+  EXPECT_NE(json.find("\"method\": \"incident_steady\""), std::string::npos);
+  EXPECT_NE(json.find(fmt::format("\"H_I_steady_crest_to_trough\": {}", r.incident_steady_height)), std::string::npos);
 }
 
 }  // namespace

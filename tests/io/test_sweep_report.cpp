@@ -37,7 +37,7 @@ TEST(AnalyzeSweepReport, SweepTablesAgainstDepthAndHeight) {
   std::getline(lines, second);
   std::getline(lines, third);
   EXPECT_EQ(header.rfind("run,dir,depth,height,period,H_structure,H_structure_method,waves,F1_mean", 0), 0u);
-  EXPECT_NE(first.find(fmt::format(",{},incident,", runs[1].structure_height())), std::string::npos) << first;
+  EXPECT_NE(first.find(fmt::format(",{},incident_steady,", runs[1].structure_height())), std::string::npos) << first;
   EXPECT_EQ(first.rfind("sweep_a,", 0), 0u);  // by depth, then height
   EXPECT_EQ(second.rfind("sweep_b,", 0), 0u);
   EXPECT_EQ(third.rfind("sweep_c,", 0), 0u);

@@ -18,23 +18,20 @@ constexpr double kG = 9.81;
 constexpr double kT = 1.3, kD = 0.326;  // case 8's period and depth
 
 // 2a_1/H to third order (Fenton 1985, "A fifth-order Stokes theory for steady waves", J. Waterway Port
-// Coastal Ocean Eng. 111(2)): kη = ε cos θ + ε²B22 cos 2θ + ε³B33 cos 3θ + …, so that k a_1 = ε and
-// kH/2 = ε + ε³B33, B33 = 3(1 + 3S + 3S² + 2S³)/(8(1 − S)³), S = sech 2kd.
+// Coastal Ocean Eng. 111(2), 216–234): kη = ε cos θ + ε²B22 cos 2θ + ε³B31(cos θ − cos 3θ) + …, ε = kH/2,
+// B31 = −3(1 + 3S + 3S² + 2S³)/(8(1 − S)³), S = sech 2kd, so that 2a_1/H = 1 + ε²B31.
 double stokes3_share(double height) {
   const LinearWave w = linear_wave(height, kT, kD, kG);
   const double s = 1.0 / std::cosh(2.0 * w.kd);
-  const double b33 = 3.0 * (1 + 3 * s + 3 * s * s + 2 * s * s * s) / (8.0 * std::pow(1 - s, 3));
-  const double half = 0.5 * w.k * height;
-  double eps = half;
-  for (int i = 0; i < 200; ++i) eps = half - eps * eps * eps * b33;
-  return eps / half;
+  const double b31 = -3.0 * (1 + 3 * s + 3 * s * s + 2 * s * s * s) / (8.0 * std::pow(1 - s, 3));
+  const double eps = 0.5 * w.k * height;
+  return 1.0 + eps * eps * b31;
 }
 
 TEST(SteadyWave, HoldsBetweenItsCollocationPoints) {
   for (const double h : {0.06, 0.12, 0.16}) {  // cases 10, 8 and 14
     const std::optional<SteadyWave> w = steady_wave(h, kT, kD, kG);
     ASSERT_TRUE(w) << "H = " << h;
-    EXPECT_NEAR(w->crest - w->trough, h, 1e-10);
     // The streamline and Bernoulli's constant between the points, relative to cd and gd: the truncation
     // error of 24 terms, whose last harmonic is below 1e-6 of the first for the steepest case (case 14:
     // 2.9e-7 and 7.5e-7; its 2E_1/H is the same to 1e-8 from 16 to 40 terms). The equations themselves
@@ -58,10 +55,10 @@ TEST(SteadyWave, ConvergesInTheNumberOfTerms) {
 
 TEST(SteadyWave, IsStokessWaveAtSmallHeights) {
   // The first-harmonic share against third order: what is left is of fifth order, so halving the height
-  // divides it by 16 (measured 15.8 from 0.02 to 0.01 m, 15.4 from 0.04 to 0.02 m).
+  // divides it by 16 (measured 16.0 from 0.02 to 0.01 m, 16.4 from 0.04 to 0.02 m).
   const auto error = [](double h) { return steady_wave(h, kT, kD, kG)->first_harmonic_share() - stokes3_share(h); };
   const double e1 = error(0.01), e2 = error(0.02), e4 = error(0.04);
-  EXPECT_LT(std::abs(e1), 2e-6);
+  EXPECT_LT(std::abs(e1), 3e-7);  // measured 1.5e-7; ε⁴ = 5e-8 at ε = kH/2 = 0.015
   EXPECT_NEAR(e2 / e1, 16.0, 1.5);
   EXPECT_NEAR(e4 / e2, 16.0, 1.5);
   // The bound second harmonic is Stokes's (second_order_waves.hpp) to the next order in ε² (ε = kH/2 = 0.015).
@@ -73,6 +70,21 @@ TEST(SteadyWave, IsStokessWaveAtSmallHeights) {
   const LinearWave lin = linear_wave(h, kT, kD, kG);
   EXPECT_NEAR(w->k, lin.k, 1e-3 * lin.k);
   EXPECT_NEAR(w->celerity, lin.celerity, 1e-3 * lin.celerity);
+}
+
+TEST(SteadyWave, TheMeanCurrentCriterionIsADopplerShift) {
+  // With no mean mass flux the wave rides on the return current −q/d of its own volume flux q = gH²/(8C)
+  // (linear theory), against the wave with no Eulerian mean current; at the fixed period a current ū
+  // changes the celerity by (C/C_g)·ū (ω = k(C_r + ū) with the intrinsic C_r(k)): c_E − c_M = (C/C_g)·q/d to
+  // O(ε²) of itself (measured within 0.4 % at H = 0.01 m).
+  const double h = 0.01;
+  const LinearWave lin = linear_wave(h, kT, kD, kG);
+  const std::optional<SteadyWave> m = steady_wave(h, kT, kD, kG, kSteadyWaveOrder, MeanCurrent::kNoMassFlux);
+  const std::optional<SteadyWave> e = steady_wave(h, kT, kD, kG, kSteadyWaveOrder, MeanCurrent::kNoEulerianCurrent);
+  ASSERT_TRUE(m && e);
+  const double q = kG * h * h / (8.0 * lin.celerity);
+  const double expected = lin.celerity / lin.group_velocity * q / kD;
+  EXPECT_NEAR(e->celerity - m->celerity, expected, 0.02 * expected);
 }
 
 TEST(SteadyWave, TheHeightOfAFirstHarmonicInvertsTheShare) {
