@@ -188,8 +188,9 @@ int cmd_calibrate(const std::string& path, std::string out, int threads, const s
   opt.t_from = a.t_from;
   opt.t_end = a.t_end;
   opt.far_wall_x = a.far_wall;
-  opt.measure =
-      a.measure == "crest-to-trough" ? CalibrationMeasure::kCrestToTrough : CalibrationMeasure::kFirstHarmonic;
+  for (const auto& [name, measure] : kCalibrationMeasures) {
+    if (name == a.measure) opt.measure = measure;  // --measure is checked against these names
+  }
   opt.tolerance = a.tolerance;
   opt.max_runs = a.runs;
   install_stop_handlers();
