@@ -33,6 +33,12 @@ double overtopping_per_wave(const RunAnalysis& r) {
   return r.has_overtopping && n ? r.overtopping_counted / static_cast<double>(n) : kNaN;
 }
 
+// The incident wave separated at the gauges in front of the structure: its first-harmonic height over the
+// target's, and the reflection coefficient (NaN where the waves were not separated).
+double incident_share(const RunAnalysis& r) { return r.incident ? r.incident->incident / r.height : kNaN; }
+double incident_height(const RunAnalysis& r) { return r.incident ? r.incident->incident : kNaN; }
+double reflection(const RunAnalysis& r) { return r.incident ? r.incident->coefficient : kNaN; }
+
 double goda_F(const RunAnalysis& r) { return r.formulas ? r.formulas->goda_F : kNaN; }
 double takahashi_F(const RunAnalysis& r) { return r.formulas ? r.formulas->takahashi_F : kNaN; }
 double goda_F_measured(const RunAnalysis& r) { return r.formulas ? r.formulas->goda_F_measured : kNaN; }
@@ -113,15 +119,25 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
       "in m; overtopping in m²/m per wave. Each run's own report: DIR/report/summary.md.\n\n",
       runs.size(), runs.front().options.t_from);
   md +=
-      "| run | d | H | T [s] | H at structure | waves | F1 mean | F1 std | F1 max | F2 mean | F2 std | F2 max | F2 "
-      "waves | overtopping |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| run | d | H | T [s] | H_I / H | K_r | H at structure (measured as) | waves | F1 mean | F1 std | F1 max | "
+      "F2 mean | F2 std | F2 max | F2 waves | overtopping |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::string not_separated;
   for (const RunAnalysis* r : sorted) {
-    md += fmt::format("| {} | {} | {} | {:g} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r->name,
-                      num(r->depth, 3), num(r->height, 3), r->period, num(r->structure_height(), 4), counted_waves(*r),
-                      num(r->cv.f1.mean, 1), num(r->cv.f1.std, 1), num(r->cv.f1.max, 1), num(r->cv.f2.mean, 1),
-                      num(r->cv.f2.std, 1), num(r->cv.f2.max, 1), r->cv.f2.count, sig(overtopping_per_wave(*r)));
+    md += fmt::format("| {} | {} | {} | {:g} | {} | {} | {} ({}) | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                      r->name, num(r->depth, 3), num(r->height, 3), r->period, num(incident_share(*r), 3),
+                      num(reflection(*r), 2), num(r->structure_height(), 4), r->structure_height_method(),
+                      counted_waves(*r), num(r->cv.f1.mean, 1), num(r->cv.f1.std, 1), num(r->cv.f1.max, 1),
+                      num(r->cv.f2.mean, 1), num(r->cv.f2.std, 1), num(r->cv.f2.max, 1), r->cv.f2.count,
+                      sig(overtopping_per_wave(*r)));
+    if (!r->incident) not_separated += fmt::format("- {}: {}\n", r->name, r->separation_note);
   }
-  md += "\n";
+  md +=
+      "\nH_I is the incident wave's first-harmonic height, separated from the reflected wave (K_r) at the "
+      "gauges in front of the structure; the height at the structure is the crest-to-trough height of the "
+      "steady wave with that first harmonic (incident_steady), H_I itself (incident) or, where the waves are "
+      "not separated, the zero-crossing height at the gauge nearest the structure (gauge; none without gauges).\n\n";
+  if (!not_separated.empty()) md += "Not separated:\n\n" + not_separated + "\n";
   for (const auto& [key, group] : groups(sorted, height, depth)) {
     md += fmt::format("## Against depth, H = {} m\n\n", num(group.front()->height, 3));
     md += sweep_table(
@@ -143,7 +159,7 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
   std::string csv =
       "run,dir,depth,height,period,H_structure,H_structure_method,waves,F1_mean,F1_std,F1_max,"
       "F1_min,F2_count,F2_mean,F2_std,F2_max,F2_min,overtopping_per_wave,goda_F,takahashi_F,"
-      "goda_F_measured,takahashi_F_measured\n";
+      "goda_F_measured,takahashi_F_measured,H_I,K_r\n";
   JsonWriter j;
   j.begin_object().field("t_from", runs.front().options.t_from).begin_array("runs");
   for (const RunAnalysis* r : sorted) {
@@ -151,16 +167,17 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
     for (double v : {r->depth, r->height, r->period, r->structure_height()}) csv += fmt::format(",{}", v);
     csv += ",";
     csv += r->structure_height_method();
-    for (double v :
-         {static_cast<double>(counted_waves(*r)), r->cv.f1.mean, r->cv.f1.std, r->cv.f1.max, r->cv.f1.min,
-          static_cast<double>(r->cv.f2.count), r->cv.f2.mean, r->cv.f2.std, r->cv.f2.max, r->cv.f2.min,
-          overtopping_per_wave(*r), goda_F(*r), takahashi_F(*r), goda_F_measured(*r), takahashi_F_measured(*r)}) {
+    for (double v : {static_cast<double>(counted_waves(*r)), r->cv.f1.mean, r->cv.f1.std, r->cv.f1.max, r->cv.f1.min,
+                     static_cast<double>(r->cv.f2.count), r->cv.f2.mean, r->cv.f2.std, r->cv.f2.max, r->cv.f2.min,
+                     overtopping_per_wave(*r), goda_F(*r), takahashi_F(*r), goda_F_measured(*r),
+                     takahashi_F_measured(*r), incident_height(*r), reflection(*r)}) {
       csv += fmt::format(",{}", v);
     }
     csv += "\n";
     j.begin_object().field("name", r->name).field("dir", r->dir).field("depth", r->depth).field("height", r->height);
     j.field("period", r->period).field("H_structure", r->structure_height());
     j.field("H_structure_method", r->structure_height_method()).field("waves", counted_waves(*r));
+    j.field("H_I", incident_height(*r)).field("K_r", reflection(*r));
     stats_json(j, "F1", r->cv.f1);
     stats_json(j, "F2", r->cv.f2);
     j.field("overtopping_per_wave", overtopping_per_wave(*r));

@@ -2,9 +2,12 @@
 // (analysis/run_analysis.hpp); each run's own report is io/run_report.hpp's.
 //
 // Writes OUT/ (default: sweep_report/ beside the first DIR):
-//   summary.md, summary.json, sweep.csv   one row per run, sorted by depth then wave height; tables of the
-//                                         force maxima against depth (runs of one H) and against wave
-//                                         height (runs of one d)
+//   summary.md, summary.json, sweep.csv   one row per run, sorted by depth then wave height: the incident
+//                                         wave's first-harmonic H_I / H and K_r (the runs whose waves are
+//                                         not separated listed with the reason), the height at the
+//                                         structure and the force statistics; tables of the force maxima
+//                                         against depth (runs of one H) and against wave height (runs of
+//                                         one d)
 #pragma once
 
 #include <string>
