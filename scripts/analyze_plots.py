@@ -15,7 +15,8 @@ a run without a caisson has no force plots):
                         largest F1 (needs h5py and snapshots; the run writes snapshots/max_force.h5 at
                         its largest force)
 With --sweep OUT (after `wavesph analyze DIR1 DIR2 ...`), into OUT/: sweep_depth.png and sweep_height.png,
-the force maxima against depth (runs of one wave height) and against wave height (runs of one depth).
+the force maxima against depth (runs of one wave height) and against wave height (runs of one depth), and
+sweep_incident.png, each run's incident wave against its target (first harmonic and crest-to-trough).
 
 Only reads what analyze wrote (report/*.csv, report/summary.json) and the run's series: no analysis here.
 """
@@ -266,6 +267,35 @@ def plot_sweep(out):
         save(fig, out, name)
 
 
+def plot_sweep_incident(out):
+    """The incident wave of each run against its target: the first-harmonic H_I / H, what the first harmonic
+    of the steady wave of height H is (a correct wave's H_I / H), and the crest-to-trough height at the
+    structure over H."""
+    rows = read_sweep(out)
+    if "H_I" not in rows[0] or not any(np.isfinite(r["H_I"]) for r in rows):
+        return
+    x = np.arange(len(rows))
+    fig, ax = plt.subplots(figsize=(max(6, 0.6 * len(rows) + 2), 4.5))
+    ax.axhline(1, color="k", lw=0.8)
+    ax.plot(x, [r["H_I"] / r["height"] for r in rows], "o", color="tab:blue",
+            label="H_I / H (first harmonic, separated at the gauges)")
+    ax.plot(x, [r.get("first_harmonic_share_of_steady_wave", np.nan) for r in rows], "_", ms=14, mew=2,
+            color="tab:blue", label="2E_1 / H of the steady wave of height H (a correct wave's H_I / H)")
+    steady = [r["H_structure"] / r["height"] if r["H_structure_method"] == "incident_steady" else np.nan
+              for r in rows]
+    ax.plot(x, steady, "^", color="tab:orange", label="crest-to-trough height of the steady wave with H_I, / H")
+    for i, r in enumerate(rows):
+        if not np.isfinite(r["H_I"]):
+            ax.annotate("not separated", (i, 1), xytext=(0, -14), textcoords="offset points", rotation=90,
+                        ha="center", va="top", fontsize=7, color="tab:grey")
+    ax.set_xticks(x)
+    ax.set_xticklabels([f"{r['run']}\nd {r['depth']:g}, H {r['height']:g}" for r in rows], fontsize=7)
+    ax.set_ylabel("height / target H")
+    ax.legend(fontsize=7, loc="lower right")
+    ax.set_title("The wave reaching the structure against the target", fontsize=10)
+    save(fig, out, "sweep_incident.png")
+
+
 def main(argv):
     sweep = None
     if "--sweep" in argv:
@@ -295,11 +325,12 @@ def main(argv):
                 print(f"analyze_plots.py: {run}: {plot.__name__}: {type(e).__name__}: {e}", file=sys.stderr)
                 failed = 1
     if sweep:
-        try:
-            plot_sweep(sweep)
-        except Exception as e:
-            print(f"analyze_plots.py: {sweep}: {type(e).__name__}: {e}", file=sys.stderr)
-            failed = 1
+        for plot in (plot_sweep, plot_sweep_incident):
+            try:
+                plot(sweep)
+            except Exception as e:
+                print(f"analyze_plots.py: {sweep}: {plot.__name__}: {type(e).__name__}: {e}", file=sys.stderr)
+                failed = 1
     return failed
 
 

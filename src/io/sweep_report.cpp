@@ -159,7 +159,7 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
   std::string csv =
       "run,dir,depth,height,period,H_structure,H_structure_method,waves,F1_mean,F1_std,F1_max,"
       "F1_min,F2_count,F2_mean,F2_std,F2_max,F2_min,overtopping_per_wave,goda_F,takahashi_F,"
-      "goda_F_measured,takahashi_F_measured,H_I,K_r\n";
+      "goda_F_measured,takahashi_F_measured,H_I,K_r,first_harmonic_share_of_steady_wave\n";
   JsonWriter j;
   j.begin_object().field("t_from", runs.front().options.t_from).begin_array("runs");
   for (const RunAnalysis* r : sorted) {
@@ -170,7 +170,7 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
     for (double v : {static_cast<double>(counted_waves(*r)), r->cv.f1.mean, r->cv.f1.std, r->cv.f1.max, r->cv.f1.min,
                      static_cast<double>(r->cv.f2.count), r->cv.f2.mean, r->cv.f2.std, r->cv.f2.max, r->cv.f2.min,
                      overtopping_per_wave(*r), goda_F(*r), takahashi_F(*r), goda_F_measured(*r),
-                     takahashi_F_measured(*r), incident_height(*r), reflection(*r)}) {
+                     takahashi_F_measured(*r), incident_height(*r), reflection(*r), r->steady_first_harmonic_share}) {
       csv += fmt::format(",{}", v);
     }
     csv += "\n";
@@ -178,6 +178,7 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
     j.field("period", r->period).field("H_structure", r->structure_height());
     j.field("H_structure_method", r->structure_height_method()).field("waves", counted_waves(*r));
     j.field("H_I", incident_height(*r)).field("K_r", reflection(*r));
+    j.field("first_harmonic_share_of_steady_wave", r->steady_first_harmonic_share);
     stats_json(j, "F1", r->cv.f1);
     stats_json(j, "F2", r->cv.f2);
     j.field("overtopping_per_wave", overtopping_per_wave(*r));

@@ -102,6 +102,18 @@ if /usr/bin/python3 -c "import numpy, matplotlib" 2> /dev/null; then
   for f in force.png gauges.png pressure_F1.png impact_particles.png; do
     [ -s "$work/run_0.326/report/$f" ] || { echo "FAIL: no $f"; fail=1; }
   done
+  expect 0 "sweep of 2 runs" -- "$exe" analyze "$work/run_0.326" "$work/run_0.286"
+  [ -s "$work/err" ] && { echo "FAIL: warnings from the sweep's plots:"; cat "$work/err"; fail=1; }
+  [ -s "$work/sweep_report/sweep_depth.png" ] || { echo "FAIL: no sweep_report/sweep_depth.png"; fail=1; }
+  # These runs' gauges see no waves (nothing separated): no incident-wave plot. With separated waves
+  # written into sweep.csv (H_structure, its method, and the last three: H_I, K_r, the steady share), the
+  # script draws it.
+  [ ! -e "$work/sweep_report/sweep_incident.png" ] || { echo "FAIL: sweep_incident.png without an H_I"; fail=1; }
+  awk -F, -v OFS=, 'NR > 1 { $6 = 0.11; $7 = "incident_steady"; $(NF - 2) = 0.105; $(NF - 1) = 0.5; $NF = 0.93 } { print }' \
+    "$work/sweep_report/sweep.csv" > "$work/sweep.csv" && mv "$work/sweep.csv" "$work/sweep_report/sweep.csv"
+  expect 0 "" -- /usr/bin/python3 "$src/scripts/analyze_plots.py" --sweep "$work/sweep_report"
+  [ -s "$work/err" ] && { echo "FAIL: warnings from analyze_plots.py --sweep:"; cat "$work/err"; fail=1; }
+  [ -s "$work/sweep_report/sweep_incident.png" ] || { echo "FAIL: no sweep_report/sweep_incident.png"; fail=1; }
 else
   echo "note: /usr/bin/python3 lacks numpy or matplotlib: plots not tested"
 fi

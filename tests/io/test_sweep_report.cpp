@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -48,11 +49,15 @@ TEST(AnalyzeSweepReport, SweepTablesAgainstDepthAndHeight) {
   EXPECT_EQ(second.rfind("sweep_b,", 0), 0u);
   EXPECT_EQ(third.rfind("sweep_c,", 0), 0u);
   EXPECT_EQ(fourth.rfind("sweep_d,", 0), 0u);
+  for (const std::string& row : {first, second, third, fourth}) {  // as many cells as the header names
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ',')) << row;
+  }
   // The incident wave's first harmonic and the reflection, last in each row (NaN where not separated).
   EXPECT_NE(header.find(",H_I,K_r"), std::string::npos) << header;
   EXPECT_NE(first.find(fmt::format(",{},{}", runs[1].incident->incident, runs[1].incident->coefficient)),
             std::string::npos)
       << first;
+  EXPECT_NE(first.find(fmt::format(",{}", runs[1].steady_first_harmonic_share)), std::string::npos) << first;
   EXPECT_NE(fourth.find(",nan,nan"), std::string::npos) << fourth;
   EXPECT_NE(first.find(fmt::format(",{},", runs[1].cv.f1.mean)), std::string::npos);
   const std::string md = slurp(out + "/summary.md");
