@@ -275,25 +275,28 @@ def plot_sweep_incident(out):
     if "H_I" not in rows[0] or not any(np.isfinite(r["H_I"]) for r in rows):
         return
     x = np.arange(len(rows))
-    fig, ax = plt.subplots(figsize=(max(6, 0.6 * len(rows) + 2), 4.5))
+    fig, ax = plt.subplots(figsize=(max(6, 0.85 * len(rows) + 1.5), 5))
     ax.axhline(1, color="k", lw=0.8)
     ax.plot(x, [r["H_I"] / r["height"] for r in rows], "o", color="tab:blue",
             label="H_I / H (first harmonic, separated at the gauges)")
-    ax.plot(x, [r.get("first_harmonic_share_of_steady_wave", np.nan) for r in rows], "_", ms=14, mew=2,
-            color="tab:blue", label="2E_1 / H of the steady wave of height H (a correct wave's H_I / H)")
+    ax.plot(x, [r.get("first_harmonic_share_of_steady_wave", np.nan) for r in rows], "_", ms=16, mew=2,
+            color="tab:blue", label="2E_1 / H of the steady wave of height H: a correct wave's H_I / H")
     steady = [r["H_structure"] / r["height"] if r["H_structure_method"] == "incident_steady" else np.nan
               for r in rows]
     ax.plot(x, steady, "^", color="tab:orange", label="crest-to-trough height of the steady wave with H_I, / H")
     for i, r in enumerate(rows):
         if not np.isfinite(r["H_I"]):
-            ax.annotate("not separated", (i, 1), xytext=(0, -14), textcoords="offset points", rotation=90,
-                        ha="center", va="top", fontsize=7, color="tab:grey")
+            ax.text(i, 0.99, "not separated", rotation=90, ha="center", va="top", fontsize=7, color="tab:grey")
+    ax.set_xlim(-0.6, len(rows) - 0.4)
     ax.set_xticks(x)
-    ax.set_xticklabels([f"{r['run']}\nd {r['depth']:g}, H {r['height']:g}" for r in rows], fontsize=7)
+    ax.set_xticklabels([f"{r['run']}\nd {r['depth']:g}\nH {r['height']:g}" for r in rows], fontsize=7)
     ax.set_ylabel("height / target H")
-    ax.legend(fontsize=7, loc="lower right")
-    ax.set_title("The wave reaching the structure against the target", fontsize=10)
-    save(fig, out, "sweep_incident.png")
+    ax.grid(axis="y", alpha=0.3)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)
+    ax.set_title("The wave reaching the structure against the target (d, H in m)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "sweep_incident.png"), dpi=90, bbox_inches="tight")  # the legend below
+    plt.close(fig)
 
 
 def main(argv):
