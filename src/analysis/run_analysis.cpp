@@ -296,9 +296,6 @@ void separate_waves(RunAnalysis& r, const CsvTable& g, const Case& c) {
     r.incident = whole;
     r.incident_halves = {first, second};
     r.separation_gauges = names;
-    if (const std::optional<SteadyWave> w = steady_wave(r.height, r.period, r.depth, r.gravity)) {
-      r.steady_first_harmonic_share = w->first_harmonic_share();
-    }
     r.incident_steady_height =
         steady_wave_height_with_first_harmonic(whole->incident, r.period, r.depth, r.gravity).value_or(kNaN);
   }
@@ -481,6 +478,11 @@ RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
   r.z_swl = scene.sph.z_swl;
   r.rho0 = c.sph.rho0;
   r.gravity = c.gravity;
+  if (r.has_wave) {  // the target's steady wave, whatever the gauges show
+    if (const std::optional<SteadyWave> w = steady_wave(r.height, r.period, r.depth, r.gravity)) {
+      r.steady_first_harmonic_share = w->first_harmonic_share();
+    }
+  }
   r.breakwater = c.breakwater;
   r.section = scene.section;
   r.berm_width = scene.berm_width;

@@ -164,8 +164,9 @@ struct RunAnalysis {
   std::optional<IncidentReflected> incident;
   std::array<double, 2> incident_halves{};  // H_I over the window's first and second half [m]
   // The steady nonlinear wave (physics/steady_wave.hpp) beside the first-harmonic H_I: the first harmonic's
-  // share 2E_1/H of the steady wave of the target height H (what H_I of a correct wave is, over H), and the
-  // crest-to-trough height of the steady wave whose first harmonic is H_I [m] (NaN where none has it).
+  // share 2E_1/H of the steady wave of the target height H (what H_I of a correct wave is, over H; for
+  // every run with a wavemaker, separated or not), and the crest-to-trough height of the steady wave whose
+  // first harmonic is H_I [m] (NaN where the waves are not separated or no steady wave has it).
   double steady_first_harmonic_share = std::numeric_limits<double>::quiet_NaN();
   double incident_steady_height = std::numeric_limits<double>::quiet_NaN();
   std::string separation_note;

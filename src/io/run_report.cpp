@@ -327,10 +327,10 @@ std::string run_json(const RunAnalysis& r) {
   j.begin_array("gauges");
   for (const std::string& name : r.separation_gauges) j.item(name);
   j.end_array();
+  j.field("first_harmonic_share_of_steady_wave", r.steady_first_harmonic_share);
   if (r.incident) {
     j.field("H_I", r.incident->incident).field("H_R", r.incident->reflected).field("K_r", r.incident->coefficient);
-    j.field("first_harmonic_share_of_steady_wave", r.steady_first_harmonic_share)
-        .field("H_I_steady_crest_to_trough", r.incident_steady_height);
+    j.field("H_I_steady_crest_to_trough", r.incident_steady_height);
     j.begin_array("H_I_halves").item(r.incident_halves[0]).item(r.incident_halves[1]).end_array();
   } else {
     j.field("note", r.separation_note);

@@ -186,6 +186,10 @@ TEST(AnalyzeRun, SeparationRefusedWithoutARegularIncidentAndReflectedWave) {
       "ramping", [&](double t, double x) { return 0.05 * std::min(1.0, t / kEnd) * std::cos(w * t - k * x); });
   EXPECT_FALSE(ramp.incident);
   EXPECT_NE(ramp.separation_note.find("the incident height is not steady"), std::string::npos) << ramp.separation_note;
+  // The target's steady wave is known whether or not the gauges' waves are separated.
+  EXPECT_NEAR(ramp.steady_first_harmonic_share,
+              steady_wave(ramp.height, kT, ramp.depth, ramp.gravity)->first_harmonic_share(), 1e-12);
+  EXPECT_TRUE(std::isnan(ramp.incident_steady_height));
   // No gauge series at all.
   const std::string bare = synthetic_run("no_gauges");
   fs::remove(bare + "/series/gauges.csv");
