@@ -36,7 +36,7 @@ study_status() {
   [[ ${#nns[@]} -gt 0 ]] || bad "--status: no case in $out"
   echo "study $out: ${#nns[@]} cases${array:+, Slurm job array $array}"
   printf '%-5s %-17s %-28s %-9s %s\n' case "reached / end" state steps/s "${array:+Slurm}"
-  local i=0 nn dir reached goal state rate restarts failure slurm
+  local i=0 nn dir reached goal state rate restarts failure slurm done_at
   for nn in "${nns[@]}"; do
     dir=$out/case$nn
     reached="-" goal="-" state="not started" rate="-" failure=""
@@ -46,12 +46,18 @@ study_status() {
       reached=$(printf '%.4g' "$reached")
     fi
     [[ -f $dir/case.toml ]] && goal=$(end_of "$dir")
+    # A case run to an earlier --end-time than the one asked for here is not done; without --end-time its
+    # end is the one it was run to (study_done holds it).
+    done_at=""
+    [[ -f $dir/study_done ]] && done_at=$(cat "$dir/study_done")
+    [[ -n $done_at && ${#end[@]} -eq 0 ]] && goal=$done_at
     if [[ -f $dir/log.txt ]]; then
       rate=$(grep -oE '[0-9]+ steps/s' "$dir/log.txt" | tail -n 1 | cut -d' ' -f1)
       rate=${rate:--}
       failure=$(grep -E '^(error|wavesph: )' "$dir/log.txt" | tail -n 1)
     fi
-    if [[ -f $dir/study_done ]]; then state="done"; failure=""
+    if [[ -n $done_at ]] && awk -v a="$done_at" -v b="$goal" 'BEGIN { exit !(a + 0 >= b + 0) }'; then
+      state="done"; failure=""
     elif [[ -f $out/.case$nn.lock ]] && ! flock -n "$out/.case$nn.lock" true 2>/dev/null; then
       state="running"; failure=""
     elif [[ -n $failure ]]; then state="failed"

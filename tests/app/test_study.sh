@@ -38,6 +38,8 @@ done
 grep -q "d = 0.326 m, H = 0.06 m" "$work/study/case10/case.toml" || { echo "FAIL: case 10 is not case 10"; fail=1; }
 expect 0 "^08 +7 / 7 s +done" -- "$script" "$work/study" --status --end-time 7  # a study on this machine
 grep -qE "^10 +7 / 7 s +done" "$work/out" || { echo "FAIL: --status: case 10 not done"; cat "$work/out"; fail=1; }
+expect 0 "^08 +7 / 7 s +done" -- "$script" "$work/study" --status  # without --end-time: the end it was run to
+expect 0 "^08 +7 / 9 s +stopped after a checkpoint" -- "$script" "$work/study" --status --end-time 9  # not done to 9 s
 expect 2 "no study in" -- "$script" "$work/nothing" --status
 
 expect 0 "case 08 done already \(to t = 7 s\)" -- "${study[@]}" --end-time 7.0
