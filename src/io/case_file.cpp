@@ -31,7 +31,8 @@ constexpr std::string_view kDepthFactorNames[] = {"still_water", "pressure", "pr
 // scheme that keeps a regular wave's height along the empty flume (notes/flume_decay.md §12): dummy-particle
 // walls (Adami, Hu & Adams 2012) instead of the repulsive ones, which damp the particles next to the bed;
 // the Wendland C2 kernel at h/dx = 1.7, the more neighbours that DualSPHysics's wave tanks use too; density
-// diffusion (δ = 0.1), without which the dummy walls' pressure noise grows; no Shepard filter.
+// diffusion (δ = 0.1), without which the dummy walls' pressure noise grows; no Shepard filter; droplets
+// relaxed to ρ0, since a dummy wall pushes only a particle with a pressure (notes/flume_decay.md §25).
 struct NumericsPreset {
   std::string_view name;
   std::string_view kernel;
@@ -39,10 +40,11 @@ struct NumericsPreset {
   double density_diffusion;    // δ
   std::string_view filter;     // numerics.filter.type
   std::string_view wall_type;  // of every wall (geometry.wall[*].type, breakwater.wall_type)
+  bool droplet_relaxation;     // numerics.droplet_relaxation
 };
 constexpr NumericsPreset kPresets[] = {
-    {"reference", "quadratic", 0.92, 0.0, "shepard", "repulsive"},
-    {"waves", "wendland_c2", 1.2, 0.1, "none", "dummy_free_slip"},
+    {"reference", "quadratic", 0.92, 0.0, "shepard", "repulsive", false},
+    {"waves", "wendland_c2", 1.2, 0.1, "none", "dummy_free_slip", true},
 };
 constexpr std::string_view kPresetNames[] = {kPresets[0].name, kPresets[1].name};
 
@@ -127,6 +129,7 @@ void read_numerics(TomlSection sec, Case& c) {
   sec.check(p.density_diffusion >= 0 && p.density_diffusion <= 1, "density_diffusion",
             "must be in [0, 1] (δ of the density diffusion term; 0 = off, 0.1 is usual)");
   p.density_diffusion_renormalised = sec.choice("density_diffusion_form", kDiffusionForms, "fourtakas") == "antuono";
+  p.droplet_relaxation = sec.flag("droplet_relaxation", preset.droplet_relaxation);
 
   TomlSection f = sec.table("filter");
   const std::string type = f.choice("type", kFilterNames, preset.filter);

@@ -115,6 +115,16 @@ class WcsphForces {
       s.ax[i] = ax;
       s.az[i] = az;
       s.drho[i] = sums.drho;
+      // A droplet: no neighbour within 2h exerts anything on it (its sums are exact zeros, which a pair
+      // within 2h does not give but by an exact cancellation), or only walls that do not push it (a
+      // dummy wall's P_w follows the particle's own pressure, 0 for a particle in tension). Its density
+      // is what continuity left when it was torn off (down to 0.2 ρ0 for spray thrown over the caisson),
+      // a tension that a droplet in the air does not hold, and with it a dummy wall never pushes it: it
+      // fell through the berm in case 13 (notes/flume_decay.md §25). It relaxes to ρ0 at the rate
+      // c0/(2h), the time sound takes across the kernel; CFL·h/c0 bounds the step, so rate·dt ≤ CFL/2.
+      if (prm_.droplet_relaxation && sums.drho == 0.0 && sums.ax == 0.0 && sums.az == 0.0) {
+        s.drho[i] = (prm_.rho0 - s.rho[i]) * prm_.c0 / (2.0 * h);
+      }
       if (track_caisson_) s.ax_caisson[i] = sums.ax_caisson;
       if constexpr (kXsph) {
         s.ux[i] = s.vx[i] + prm_.xsph_eps * sums.uxs;

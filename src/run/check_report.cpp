@@ -48,6 +48,8 @@ std::string check_report(const Case& c, int threads) {
                                                ? fmt::format("density (δ-SPH), δ = {:g}, form {}", p.density_diffusion,
                                                              p.density_diffusion_renormalised ? "antuono" : "fourtakas")
                                                : "off");
+  s += fmt::format("droplets        {}\n",
+                   p.droplet_relaxation ? "relaxed to ρ0 (numerics.droplet_relaxation)" : "as they are");
   s += fmt::format("expected dt     {:.4g} s (CFL·h/c0; the run adapts it)\n", dt_cv);
   s += fmt::format("time.end        {:g} s → about {:.0f} steps, {:.3g} particle-steps ({} force evaluations each)\n",
                    c.t_end, steps, steps * (sc.n_fluid + sc.n_wall), evals);

@@ -276,6 +276,70 @@ TEST(DummyWall, AParticleInTensionIsNotPulledIntoTheWall) {
   }
 }
 
+// A droplet torn off in tension (ρ = 0.3 ρ0, as spray thrown over the caisson reaches) falling onto a
+// dummy-wall bed at 3 m/s (0.19 c0; case 13's spray fell from 1.4 m at 5 m/s, 0.17 c0): the wall's P_w
+// follows the droplet's own pressure, so the droplet enters the bed's rows (in case 13 it went through
+// them); with numerics.droplet_relaxation its density is ρ0 by the time it reaches the wall, continuity
+// against the wall raises its pressure, and the wall stops it above its first row. Symplectic Euler steps of CFL·h/c0,
+// until the droplet is flagged as leaked or 60 ms have passed (it would cross 18 cm).
+double lowest_droplet_z(bool relax, bool* leaked) {
+  SphParams prm = params();
+  prm.droplet_relaxation = relax;
+  Particles s;
+  for (int l = 0; l < 3; ++l) {
+    for (int i = -8; i <= 8; ++i) push_wall(s, type_of<Slip::kFree>(), Kind::kWall, 0.05 + i * kDx, -l * kDx, 0, 1, l);
+  }
+  const std::size_t k = s.push(Kind::kFluid, 0.05, 0.06, kRho0 * kDx * kDx, 0.3 * kRho0);
+  s.vz[k] = -3.0;
+  const std::uint32_t id = s.id[k];
+  WcsphForces<QuadraticKernel, LaminarViscosity, false, false> forces(prm, LaminarViscosity::from(prm));
+  CellIndex cells;
+  const double dt = prm.rest_step();
+  double lowest = 1.0;
+  *leaked = false;
+  for (double t = 0; t < 0.06 && !*leaked; t += dt) {
+    cells.sort(s, grid());
+    *leaked = forces.evaluate(s, cells).leaked >= 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      if (s.kind[i] != Kind::kFluid) continue;
+      s.vx[i] += dt * s.ax[i];
+      s.vz[i] += dt * s.az[i];
+      s.x[i] += dt * s.vx[i];
+      s.z[i] += dt * s.vz[i];
+      s.rho[i] += dt * s.drho[i];
+      if (s.id[i] == id) lowest = std::min(lowest, s.z[i]);
+    }
+  }
+  return lowest;
+}
+
+TEST(DummyWall, ADropletInTensionEntersTheWallUnlessRelaxedToRho0) {
+  bool leaked_without = false, leaked_with = false;
+  const double without = lowest_droplet_z(false, &leaked_without);
+  const double with = lowest_droplet_z(true, &leaked_with);
+  EXPECT_LT(without, 0.0) << "not into the bed's rows without the relaxation";
+  EXPECT_FALSE(leaked_with);
+  EXPECT_GT(with, 0.5 * kDx) << "the relaxed droplet is not stopped above the bed (without: " << without << " m)";
+}
+
+// Where every fluid particle has neighbours, the relaxation changes nothing: the same rates, to the bit.
+TEST(DummyWall, DropletRelaxationLeavesParticlesWithNeighboursAlone) {
+  Particles off = scene(type_of<Slip::kFree>(), 0.3, 11);
+  Particles on = off;
+  SphParams prm = params();
+  CellIndex cells;
+  cells.sort(off, grid());
+  WcsphForces<QuadraticKernel, LaminarViscosity, false, false>(prm, LaminarViscosity::from(prm)).evaluate(off, cells);
+  prm.droplet_relaxation = true;
+  cells.sort(on, grid());
+  WcsphForces<QuadraticKernel, LaminarViscosity, false, false>(prm, LaminarViscosity::from(prm)).evaluate(on, cells);
+  for (std::size_t i = 0; i < on.size(); ++i) {
+    ASSERT_EQ(on.id[i], off.id[i]);
+    EXPECT_EQ(on.drho[i], off.drho[i]) << i;
+    EXPECT_EQ(on.az[i], off.az[i]) << i;
+  }
+}
+
 // Whether the one fluid particle added at (x, z), under the bed, is the one flagged as leaked (and not
 // another, nor none).
 ::testing::AssertionResult flagged_as_leaked(double x, double z) {
