@@ -54,11 +54,12 @@ class WcsphSolver final : public Stepper {
   Particles& particles() override { return s_; }
   const Particles& particles() const override { return s_; }
   std::string describe() const override {
-    return fmt::format("{} / {} / {}{}{}{}{}", Kernel::kName, Viscosity::kName, name(prm_.integrator),
+    return fmt::format("{} / {} / {}{}{}{}{}{}", Kernel::kName, Viscosity::kName, name(prm_.integrator),
                        kXsph ? " / xsph" : "", kKgc ? " / " : "", kKgc ? KernelCorrection::kName : "",
                        forces_.diffusion().on() ? fmt::format(" / {} {:g} ({})", DensityDiffusion::kName,
                                                               forces_.diffusion().delta(), forces_.diffusion().form())
-                                                : "");
+                                                : "",
+                       prm_.droplet_relaxation ? " / droplet_relaxation" : "");
   }
   const CellIndex& cells() const { return cells_; }
   // Valid between steps too: every particle is within half the skin of its list position, so the 3×3
