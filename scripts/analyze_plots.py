@@ -54,9 +54,10 @@ def optional_csv(path):
     return read_csv(path) if os.path.exists(path) else None
 
 
-def save(fig, out, name):
+def save(fig, out, name, tight_bbox=False):
+    """tight_bbox: the saved figure takes in what lies outside the axes (a legend below them)."""
     fig.tight_layout()
-    fig.savefig(os.path.join(out, name), dpi=90)
+    fig.savefig(os.path.join(out, name), dpi=90, bbox_inches="tight" if tight_bbox else None)
     plt.close(fig)
 
 
@@ -294,9 +295,7 @@ def plot_sweep_incident(out):
     ax.grid(axis="y", alpha=0.3)
     ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, frameon=False)
     ax.set_title("The wave reaching the structure against the target (d, H in m)", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "sweep_incident.png"), dpi=90, bbox_inches="tight")  # the legend below
-    plt.close(fig)
+    save(fig, out, "sweep_incident.png", tight_bbox=True)
 
 
 def main(argv):

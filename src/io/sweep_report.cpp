@@ -35,8 +35,8 @@ double overtopping_per_wave(const RunAnalysis& r) {
 
 // The incident wave separated at the gauges in front of the structure: its first-harmonic height over the
 // target's, and the reflection coefficient (NaN where the waves were not separated).
-double incident_share(const RunAnalysis& r) { return r.incident ? r.incident->incident / r.height : kNaN; }
 double incident_height(const RunAnalysis& r) { return r.incident ? r.incident->incident : kNaN; }
+double incident_share(const RunAnalysis& r) { return incident_height(r) / r.height; }
 double reflection(const RunAnalysis& r) { return r.incident ? r.incident->coefficient : kNaN; }
 
 double goda_F(const RunAnalysis& r) { return r.formulas ? r.formulas->goda_F : kNaN; }

@@ -116,8 +116,8 @@ class WcsphForces {
       s.az[i] = az;
       s.drho[i] = sums.drho;
       // A droplet: no neighbour within 2h exerts anything on it (its sums are exact zeros, which a pair
-      // within 2h does not give but by an exact cancellation), or only walls that do not push it (a
-      // dummy wall's P_w follows the particle's own pressure, 0 for a particle in tension). Its density
+      // within 2h does not give but by an exact cancellation; a particle in tension at rest beside a
+      // dummy wall, whose P_w follows the particle's own pressure and is then 0, counts too). Its density
       // is what continuity left when it was torn off (down to 0.2 ρ0 for spray thrown over the caisson),
       // a tension that a droplet in the air does not hold, and with it a dummy wall never pushes it: it
       // fell through the berm in case 13 (notes/flume_decay.md §25). It relaxes to ρ0 at the rate
