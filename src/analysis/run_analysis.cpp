@@ -370,6 +370,63 @@ void analyze_overtopping(RunAnalysis& r, const CsvTable& d) {
   }
 }
 
+// The gauge pressure at which water at 20 °C boils: the standard atmosphere, 101 325 Pa, less the vapour
+// pressure, 2 339 Pa (IAPWS-95, Wagner & Pruss 2002). A control volume's mean pressure below it is no
+// pressure water in a flume holds: fluid particles in tension (a film or spray torn off the face at an impact,
+// the equation of state's negative branch) alone in the volume.
+constexpr double kCavitationGaugePressure = -(101325.0 - 2339.0);  // [Pa]
+
+// One warning per event — the samples in which some element's raw mean pressure is below
+// kCavitationGaugePressure, less than a tenth of a period apart (a drop running down the face passes from
+// element to element) —: when, where, how low, and the two force estimates over that time (the control
+// volumes' takes the tension as a pull on the caisson, the wall reaction does not).
+void warn_pressure_below_cavitation(RunAnalysis& r, const CsvTable& p,
+                                    const std::vector<const std::vector<double>*>& cols) {
+  struct Event {
+    double t0, t1, z_lo, z_hi, p_low, z_low, t_low;
+    std::size_t samples = 0;
+  };
+  const std::vector<double>& t = p["t"];
+  const double gap = 0.1 * (r.period > 0 ? r.period : 1.0);
+  std::vector<Event> events;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      const double v = (*cols[k])[i];
+      if (!(v < kCavitationGaugePressure)) continue;
+      const double z = r.element_z[k];
+      if (events.empty() || t[i] - events.back().t1 > gap) events.push_back({t[i], t[i], z, z, v, z, t[i]});
+      Event& e = events.back();
+      e.t1 = t[i];
+      e.z_lo = std::min(e.z_lo, z);
+      e.z_hi = std::max(e.z_hi, z);
+      if (v < e.p_low) e = Event{e.t0, e.t1, e.z_lo, e.z_hi, v, z, t[i], e.samples};
+      ++e.samples;
+    }
+  }
+  for (const Event& e : events) {
+    double cv_min = kNaN, wall_min = kNaN, wall_max = kNaN;
+    for (std::size_t i = 0; i < r.t.size(); ++i) {
+      if (r.t[i] < e.t0 || r.t[i] > e.t1) continue;
+      cv_min = std::isnan(cv_min) ? r.cv_raw[i] : std::min(cv_min, r.cv_raw[i]);
+      if (!r.has_wall) continue;
+      wall_min = std::isnan(wall_min) ? r.wall_raw[i] : std::min(wall_min, r.wall_raw[i]);
+      wall_max = std::isnan(wall_max) ? r.wall_raw[i] : std::max(wall_max, r.wall_raw[i]);
+    }
+    const std::string where = e.z_lo == e.z_hi
+                                  ? fmt::format("the control volume at z = {:.4g} m holds", e.z_lo)
+                                  : fmt::format("the control volumes at z = {:.4g}–{:.4g} m hold", e.z_lo, e.z_hi);
+    std::string forces;
+    if (!std::isnan(cv_min)) forces = fmt::format("; the control-volume force goes down to {:.4g} N/m", cv_min);
+    if (!std::isnan(wall_min))
+      forces += fmt::format(", the wall reaction stays within {:.4g} to {:.4g} N/m", wall_min, wall_max);
+    r.warnings.push_back(fmt::format(
+        "{}: {} a mean pressure below water's cavitation limit ({:.1f} kPa gauge) from t = {:.6g} to {:.6g} s "
+        "({} samples), lowest {:.1f} kPa at z = {:.4g} m, t = {:.6g} s: fluid particles in tension (torn off the "
+        "face at an impact) alone in the volume, not a pressure on the caisson{}",
+        p.path, where, kCavitationGaugePressure / 1e3, e.t0, e.t1, e.samples, e.p_low / 1e3, e.z_low, e.t_low, forces));
+  }
+}
+
 void analyze_pressure(RunAnalysis& r, const CsvTable& p) {
   std::vector<const std::vector<double>*> cols;
   std::vector<std::vector<double>> filtered;
@@ -386,6 +443,7 @@ void analyze_pressure(RunAnalysis& r, const CsvTable& p) {
   }
   const std::vector<double>& t = p["t"];
   if (cols.empty() || t.empty()) return;
+  warn_pressure_below_cavitation(r, p, cols);
   for (const WaveRow& w : r.waves) {
     if (!w.counted || !w.cv.f1) continue;
     const std::size_t i = nearest_sample(t, w.cv.f1->t);

@@ -94,6 +94,7 @@ struct PairSums {
   double uxs = 0, uzs = 0;  // XSPH sums Σ_b m_b v_ba W_ab/ρ̄_ab [m/s]
   double ax_caisson = 0;    // the part of ax that the caisson's wall particles exert [m/s²]
   bool leak = false;        // a is behind a wall
+  bool fluid = false;       // a has a fluid neighbour within 2h (in the struct's padding: no larger)
 
   // Adds the sums of another part of a's pairs.
   void add(const PairSums& o) {
@@ -105,8 +106,10 @@ struct PairSums {
     uzs += o.uzs;
     ax_caisson += o.ax_caisson;
     leak = leak || o.leak;
+    fluid = fluid || o.fluid;
   }
 };
+static_assert(sizeof(PairSums) == 8 * sizeof(double), "the two flags fit in the padding after the seven sums");
 
 // Both particles of a fluid pair (a, b) as the targets of its terms, when the pair is taken once: a's sums
 // (kept while a's neighbours are walked) and b's (in the evaluation's store), each with the model's own

@@ -57,7 +57,8 @@ struct SphParams {
   double density_diffusion = 0;                 // δ of the density diffusion term (density_diffusion.hpp) [-]; 0 = off
   bool density_diffusion_renormalised = false;  // its "antuono" form (renormalised gradients)
   // A fluid particle on which its neighbours exert nothing (a droplet in the air) relaxes its density to ρ0
-  // at the rate c0/(2h) (wcsph_forces.hpp).
+  // at the rate c0/(2h), and one with no fluid neighbour (a drop running down a wall) its tension
+  // (wcsph_forces.hpp).
   bool droplet_relaxation = false;
 
   double eta2() const { return 0.01 * h * h; }

@@ -122,8 +122,18 @@ class WcsphForces {
       // a tension that a droplet in the air does not hold, and with it a dummy wall never pushes it: it
       // fell through the berm in case 13 (notes/flume_decay.md §25). It relaxes to ρ0 at the rate
       // c0/(2h), the time sound takes across the kernel; CFL·h/c0 bounds the step, so rate·dt ≤ CFL/2.
-      if (prm_.droplet_relaxation && sums.drho == 0.0 && sums.ax == 0.0 && sums.az == 0.0) {
-        s.drho[i] = (prm_.rho0 - s.rho[i]) * prm_.c0 / (2.0 * h);
+      // A drop with wall particles but no fluid particle within 2h (running down the caisson's face) keeps
+      // its rate from the wall, and its tension alone relaxes at the same rate: in the control volumes in
+      // front of the face its pressure, down to −117 kPa, reads as a pull of several kN/m on the caisson
+      // (§27), while the compression the wall gives a drop that lands on it, which makes the wall push it
+      // back, stays.
+      if (prm_.droplet_relaxation) {
+        const double relax = (prm_.rho0 - s.rho[i]) * prm_.c0 / (2.0 * h);
+        if (sums.drho == 0.0 && sums.ax == 0.0 && sums.az == 0.0) {
+          s.drho[i] = relax;
+        } else if (!sums.fluid && relax > 0.0) {
+          s.drho[i] += relax;
+        }
       }
       if (track_caisson_) s.ax_caisson[i] = sums.ax_caisson;
       if constexpr (kXsph) {
@@ -226,6 +236,7 @@ class WcsphForces {
     // The time step needs only the largest |μ_ab| of all pairs (min_a h/(c0 + max_b |μ_ab|) is h/(c0 + the
     // largest of all)): the pair's goes to a's alone.
     t.a.mu_max = std::max(t.a.mu_max, p.mu(prm_.h, a.rho));
+    t.a.fluid = t.b.fluid = true;
   }
 
   // A fluid particle's sums of one evaluation: its pairs' and its viscosity model's.

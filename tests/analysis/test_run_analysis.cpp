@@ -7,14 +7,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "analysis/synthetic_run.hpp"
 #include "core/error.hpp"
@@ -334,6 +337,54 @@ TEST(AnalyzeRun, RowsOutOfOrderAreRefusedAndGapsReported) {
   const std::string md = slurp(dir + "/report/summary.md");
   EXPECT_NE(md.find("## Warnings\n\n- " + r.warnings[0]), std::string::npos) << md;
   EXPECT_NE(slurp(dir + "/report/summary.json").find("\"warnings\": ["), std::string::npos);
+}
+
+// A control volume whose mean pressure goes below water's cavitation limit (−99.0 kPa gauge) holds particles
+// in tension, not a pressure on the caisson: a warning per event (the samples less than 0.1 T apart, over
+// the elements a drop passes) names the elements, the time and the two force estimates. −98 kPa, above the
+// limit, is not warned of.
+TEST(AnalyzeRun, APressureBelowCavitationInAControlVolumeIsWarnedOf) {
+  const std::string dir = synthetic_run("tension");
+  const std::string path = dir + "/series/caisson_pressure.csv";
+  std::istringstream in(slurp(path));
+  std::ostringstream out;
+  std::string line;
+  std::getline(in, line);
+  out << line << "\n";
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    const double t = std::strtod(cells[0].c_str(), nullptr);
+    if (cells.size() == kElements + 1 && t > 15.995 && t < 16.205) {
+      cells[kElements] = t > 16.095 && t < 16.105 ? "-116900" : "-105000";  // the top element
+      cells[1] = "-98000";                                                  // the lowest: above the limit
+    }
+    // The drop runs on into the element below: the same event.
+    if (cells.size() == kElements + 1 && t > 16.205 && t < 16.255) cells[kElements - 1] = "-105000";
+    // Another, 9 s later.
+    if (cells.size() == kElements + 1 && t > 24.995 && t < 25.025) cells[6] = "-100000";
+    out << fmt::format("{}", fmt::join(cells, ",")) << "\n";
+  }
+  std::ofstream(path) << out.str();
+
+  const RunAnalysis r = analyze_run(dir, {});
+  ASSERT_EQ(r.warnings.size(), 2u);
+  const std::string& w = r.warnings[0];
+  EXPECT_NE(w.find(fmt::format("caisson_pressure.csv: the control volumes at z = {:.4g}–{:.4g} m hold a mean "
+                               "pressure below water's cavitation limit (-99.0 kPa gauge) from t = 16 to 16.25 s "
+                               "(26 samples), lowest -116.9 kPa at z = {:.4g} m, t = 16.1 s",
+                               element_z(kElements - 2), element_z(kElements - 1), element_z(kElements - 1))),
+            std::string::npos)
+      << w;
+  EXPECT_NE(w.find("the control-volume force goes down to"), std::string::npos) << w;
+  EXPECT_NE(w.find("the wall reaction stays within"), std::string::npos) << w;
+  EXPECT_NE(r.warnings[1].find(fmt::format("the control volume at z = {:.4g} m holds a mean pressure below water's "
+                                           "cavitation limit (-99.0 kPa gauge) from t = 25 to 25.02 s (3 samples), "
+                                           "lowest -100.0 kPa",
+                                           element_z(5))),
+            std::string::npos)
+      << r.warnings[1];
 }
 
 TEST(AnalyzeRun, FormulasAndRegimeBesideTheMaximaWithABreakwater) {

@@ -276,6 +276,28 @@ TEST(DummyWall, AParticleInTensionIsNotPulledIntoTheWall) {
   }
 }
 
+using DropForces = WcsphForces<QuadraticKernel, LaminarViscosity, false, false>;
+
+// One symplectic Euler step of every fluid particle; whether one was flagged as leaked.
+bool euler_step(Particles& s, const DropForces& forces, CellIndex& cells, double dt) {
+  cells.sort(s, grid());
+  const bool leaked = forces.evaluate(s, cells).leaked >= 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] != Kind::kFluid) continue;
+    s.vx[i] += dt * s.ax[i];
+    s.vz[i] += dt * s.az[i];
+    s.x[i] += dt * s.vx[i];
+    s.z[i] += dt * s.vz[i];
+    s.rho[i] += dt * s.drho[i];
+  }
+  return leaked;
+}
+
+// The index of the particle with this id (the sort moves it).
+std::size_t index_of(const Particles& s, std::uint32_t id) {
+  return static_cast<std::size_t>(std::find(s.id.begin(), s.id.end(), id) - s.id.begin());
+}
+
 // A droplet torn off in tension (ρ = 0.3 ρ0, as spray thrown over the caisson reaches) falling onto a
 // dummy-wall bed at 3 m/s (0.19 c0; case 13's spray fell from 1.4 m at 5 m/s, 0.17 c0): the wall's P_w
 // follows the droplet's own pressure, so the droplet enters the bed's rows (in case 13 it went through
@@ -292,23 +314,14 @@ double lowest_droplet_z(bool relax, bool* leaked) {
   const std::size_t k = s.push(Kind::kFluid, 0.05, 0.06, kRho0 * kDx * kDx, 0.3 * kRho0);
   s.vz[k] = -3.0;
   const std::uint32_t id = s.id[k];
-  WcsphForces<QuadraticKernel, LaminarViscosity, false, false> forces(prm, LaminarViscosity::from(prm));
+  const DropForces forces(prm, LaminarViscosity::from(prm));
   CellIndex cells;
   const double dt = prm.rest_step();
   double lowest = 1.0;
   *leaked = false;
   for (double t = 0; t < 0.06 && !*leaked; t += dt) {
-    cells.sort(s, grid());
-    *leaked = forces.evaluate(s, cells).leaked >= 0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s.kind[i] != Kind::kFluid) continue;
-      s.vx[i] += dt * s.ax[i];
-      s.vz[i] += dt * s.az[i];
-      s.x[i] += dt * s.vx[i];
-      s.z[i] += dt * s.vz[i];
-      s.rho[i] += dt * s.drho[i];
-      if (s.id[i] == id) lowest = std::min(lowest, s.z[i]);
-    }
+    *leaked = euler_step(s, forces, cells, dt);
+    lowest = std::min(lowest, s.z[index_of(s, id)]);
   }
   return lowest;
 }
@@ -320,6 +333,40 @@ TEST(DummyWall, ADropletInTensionEntersTheWallUnlessRelaxedToRho0) {
   EXPECT_LT(without, 0.0) << "not into the bed's rows without the relaxation";
   EXPECT_FALSE(leaked_with);
   EXPECT_GT(with, 0.5 * kDx) << "the relaxed droplet is not stopped above the bed (without: " << without << " m)";
+}
+
+// A drop in tension (ρ = 0.75 ρ0, −117 kPa: what a drop running down the caisson's face held in case 8 at
+// 5.6 mm, notes/flume_decay.md §27) sliding down a vertical dummy wall at 1.4 m/s and slowly towards it:
+// the wall's particles within 2h give it a density rate (not the exact zeros of a droplet in the air), but
+// no fluid particle is within 2h. Without the relaxation it keeps its tension; with it, its density is ρ0
+// within 0.5 % after 10 ms (six times 2h/c0 = 1.6 ms: e^−6 = 0.25 % of the 25 % left).
+double drop_density_on_a_wall(bool relax, double* first_drho) {
+  SphParams prm = params();
+  prm.droplet_relaxation = relax;
+  Particles s;
+  for (int l = 0; l < 3; ++l) {
+    for (int j = -4; j <= 12; ++j) push_wall(s, type_of<Slip::kFree>(), Kind::kWall, -l * kDx, 0.05 + j * kDx, 1, 0, l);
+  }
+  const std::size_t k = s.push(Kind::kFluid, 0.8 * kDx, 0.1, kRho0 * kDx * kDx, 0.75 * kRho0);
+  s.vx[k] = -0.05;
+  s.vz[k] = -1.4;
+  const std::uint32_t id = s.id[k];
+  const DropForces forces(prm, LaminarViscosity::from(prm));
+  CellIndex cells;
+  const double dt = prm.rest_step();
+  euler_step(s, forces, cells, dt);
+  *first_drho = s.drho[index_of(s, id)];
+  for (double t = dt; t < 0.01; t += dt) euler_step(s, forces, cells, dt);
+  return s.rho[index_of(s, id)];
+}
+
+TEST(DummyWall, ADropInTensionRunningDownAWallRelaxesToRho0) {
+  double drho_without = 0, drho_with = 0;
+  const double without = drop_density_on_a_wall(false, &drho_without);
+  const double with = drop_density_on_a_wall(true, &drho_with);
+  EXPECT_NE(drho_without, 0.0) << "the wall gives the drop no density rate: not the case this test is about";
+  EXPECT_LT(without, 0.8 * kRho0) << "the drop lost its tension without the relaxation";
+  EXPECT_NEAR(with, kRho0, 0.005 * kRho0) << "(without: " << without << " kg/m³)";
 }
 
 // Where every fluid particle has neighbours, the relaxation changes nothing: the same rates, to the bit.
