@@ -399,26 +399,30 @@ void warn_pressure_below_cavitation(RunAnalysis& r, const CsvTable& p,
       e.t1 = t[i];
       e.z_lo = std::min(e.z_lo, z);
       e.z_hi = std::max(e.z_hi, z);
-      if (v < e.p_low) e = Event{e.t0, e.t1, e.z_lo, e.z_hi, v, z, t[i], e.samples};
+      if (v < e.p_low) {
+        e.p_low = v;
+        e.z_low = z;
+        e.t_low = t[i];
+      }
       ++e.samples;
     }
   }
   for (const Event& e : events) {
-    double cv_min = kNaN, wall_min = kNaN, wall_max = kNaN;
-    for (std::size_t i = 0; i < r.t.size(); ++i) {
-      if (r.t[i] < e.t0 || r.t[i] > e.t1) continue;
-      cv_min = std::isnan(cv_min) ? r.cv_raw[i] : std::min(cv_min, r.cv_raw[i]);
-      if (!r.has_wall) continue;
-      wall_min = std::isnan(wall_min) ? r.wall_raw[i] : std::min(wall_min, r.wall_raw[i]);
-      wall_max = std::isnan(wall_max) ? r.wall_raw[i] : std::max(wall_max, r.wall_raw[i]);
+    // The force series' samples over the event (r.t is in time order).
+    const auto lo = static_cast<std::ptrdiff_t>(std::lower_bound(r.t.begin(), r.t.end(), e.t0) - r.t.begin());
+    const auto hi = static_cast<std::ptrdiff_t>(std::upper_bound(r.t.begin(), r.t.end(), e.t1) - r.t.begin());
+    std::string forces;
+    if (lo < hi) {
+      forces = fmt::format("; the control-volume force goes down to {:.4g} N/m",
+                           *std::min_element(r.cv_raw.begin() + lo, r.cv_raw.begin() + hi));
+      if (r.has_wall) {
+        const auto [w_lo, w_hi] = std::minmax_element(r.wall_raw.begin() + lo, r.wall_raw.begin() + hi);
+        forces += fmt::format(", the wall reaction stays within {:.4g} to {:.4g} N/m", *w_lo, *w_hi);
+      }
     }
     const std::string where = e.z_lo == e.z_hi
                                   ? fmt::format("the control volume at z = {:.4g} m holds", e.z_lo)
                                   : fmt::format("the control volumes at z = {:.4g}–{:.4g} m hold", e.z_lo, e.z_hi);
-    std::string forces;
-    if (!std::isnan(cv_min)) forces = fmt::format("; the control-volume force goes down to {:.4g} N/m", cv_min);
-    if (!std::isnan(wall_min))
-      forces += fmt::format(", the wall reaction stays within {:.4g} to {:.4g} N/m", wall_min, wall_max);
     r.warnings.push_back(fmt::format(
         "{}: {} a mean pressure below water's cavitation limit ({:.1f} kPa gauge) from t = {:.6g} to {:.6g} s "
         "({} samples), lowest {:.1f} kPa at z = {:.4g} m, t = {:.6g} s: fluid particles in tension (torn off the "

@@ -7,22 +7,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "analysis/synthetic_run.hpp"
 #include "core/error.hpp"
 #include "io/case_file.hpp"
 #include "io/csv_series.hpp"
+#include "io/csv_table.hpp"
 #include "io/run_report.hpp"
 #include "physics/linear_waves.hpp"
 #include "physics/steady_wave.hpp"
@@ -346,27 +344,27 @@ TEST(AnalyzeRun, RowsOutOfOrderAreRefusedAndGapsReported) {
 TEST(AnalyzeRun, APressureBelowCavitationInAControlVolumeIsWarnedOf) {
   const std::string dir = synthetic_run("tension");
   const std::string path = dir + "/series/caisson_pressure.csv";
-  std::istringstream in(slurp(path));
-  std::ostringstream out;
-  std::string line;
-  std::getline(in, line);
-  out << line << "\n";
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    const double t = std::strtod(cells[0].c_str(), nullptr);
-    if (cells.size() == kElements + 1 && t > 15.995 && t < 16.205) {
-      cells[kElements] = t > 16.095 && t < 16.105 ? "-116900" : "-105000";  // the top element
-      cells[1] = "-98000";                                                  // the lowest: above the limit
+  CsvTable p = read_csv_table(path);
+  const std::vector<double> t = p["t"];
+  const auto set = [&](int element, double t0, double t1, double value) {
+    std::vector<double>& v = p.data.at(p.columns[1 + static_cast<std::size_t>(element)]);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] > t0 - 0.005 && t[i] < t1 + 0.005) v[i] = value;
     }
-    // The drop runs on into the element below: the same event.
-    if (cells.size() == kElements + 1 && t > 16.205 && t < 16.255) cells[kElements - 1] = "-105000";
-    // Another, 9 s later.
-    if (cells.size() == kElements + 1 && t > 24.995 && t < 25.025) cells[6] = "-100000";
-    out << fmt::format("{}", fmt::join(cells, ",")) << "\n";
+  };
+  set(kElements - 1, 16.0, 16.2, -105000);  // the top element
+  set(kElements - 1, 16.1, 16.1, -116900);
+  set(0, 16.0, 16.2, -98000);                 // the lowest: above the limit
+  set(kElements - 2, 16.21, 16.25, -105000);  // the drop runs on into the element below: the same event
+  set(5, 25.0, 25.02, -100000);               // another, 9 s later
+  {
+    CsvSeries out(path, p.columns);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      std::vector<double> row;
+      for (const std::string& c : p.columns) row.push_back(p.data.at(c)[i]);
+      out.row(row);
+    }
   }
-  std::ofstream(path) << out.str();
 
   const RunAnalysis r = analyze_run(dir, {});
   ASSERT_EQ(r.warnings.size(), 2u);

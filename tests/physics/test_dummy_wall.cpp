@@ -376,10 +376,10 @@ TEST(DummyWall, DropletRelaxationLeavesParticlesWithNeighboursAlone) {
   SphParams prm = params();
   CellIndex cells;
   cells.sort(off, grid());
-  WcsphForces<QuadraticKernel, LaminarViscosity, false, false>(prm, LaminarViscosity::from(prm)).evaluate(off, cells);
+  DropForces(prm, LaminarViscosity::from(prm)).evaluate(off, cells);
   prm.droplet_relaxation = true;
   cells.sort(on, grid());
-  WcsphForces<QuadraticKernel, LaminarViscosity, false, false>(prm, LaminarViscosity::from(prm)).evaluate(on, cells);
+  DropForces(prm, LaminarViscosity::from(prm)).evaluate(on, cells);
   for (std::size_t i = 0; i < on.size(); ++i) {
     ASSERT_EQ(on.id[i], off.id[i]);
     EXPECT_EQ(on.drho[i], off.drho[i]) << i;
