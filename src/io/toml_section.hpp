@@ -35,6 +35,10 @@ class TomlSection {
   Point point(std::string_view key);
   std::vector<Point> points(std::string_view key, std::size_t min_count);
   bool has(std::string_view key) const { return table_.contains(key); }
+  bool is_text(std::string_view key) const {
+    const toml::node* n = table_.get(key);
+    return n && n->is_string();
+  }
 
   // A sub-table; a missing optional one is created empty (so its defaults appear in the resolved case).
   TomlSection table(std::string_view key, bool required = false);

@@ -24,6 +24,11 @@ expect 0 "piston stroke S" -- "$exe" formulas "$src/cases/flume.toml"
 expect 0 "Madsen's paddle amplitude X2 = 0.0010[0-9] m \(generated: wavemaker.order = 2\)" -- \
   "$exe" formulas "$src/cases/breakwater/case08.toml" --set wavemaker.order=2
 expect 2 "wavemaker.order: must be 1" -- "$exe" check "$src/cases/flume.toml" --set wavemaker.order=3
+# "auto" generates the second order where the wave allows it: case 8 (0.25 of the first), not case 1 (0.65).
+expect 0 "\(generated: wavemaker.order = 2\)" -- \
+  "$exe" formulas "$src/cases/breakwater/case08.toml" --set wavemaker.order=auto
+expect 0 "\(not generated: wavemaker.order = 1\)" -- \
+  "$exe" formulas "$src/cases/breakwater/case01.toml" --set wavemaker.order=auto
 # Calibration: its help, and the refusals before any run (no wavemaker; a far wall in front of a gauge).
 expect 0 "--far-wall" -- "$exe" calibrate --help
 expect 2 "no \[wavemaker\]: no wave to calibrate" -- "$exe" calibrate "$src/cases/dam_break.toml" -o "$work/cal"

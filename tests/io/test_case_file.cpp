@@ -244,6 +244,10 @@ TEST(CaseFile, WavemakerAndGauges) {
   EXPECT_TRUE(c.wavemaker->absorption);
   EXPECT_EQ(c.wavemaker->order, 1);
   EXPECT_EQ(build_scene(parse_case(kFlume, "flume.toml", {"wavemaker.order=2"})).piston->order, 2);
+  // "auto": second order where the bound harmonic is below half the first (this wave, kd = 0.77: 0.15 of
+  // it), first order for the long wave of kd = 0.27 whose bound harmonic is 0.8 of the first.
+  EXPECT_EQ(parse_case(kFlume, "flume.toml", {"wavemaker.order=\"auto\""}).wavemaker->order, 2);
+  EXPECT_EQ(parse_case(flume_edit("period = 1.5", "period = 4.0\norder = \"auto\""), "flume.toml").wavemaker->order, 1);
   ASSERT_EQ(c.gauges.size(), 1u);
   EXPECT_EQ(c.gauges[0].name, "G1");
   const Scene sc = build_scene(c);
@@ -255,7 +259,7 @@ TEST(CaseFile, WavemakerAndGauges) {
   EXPECT_NE(resolved_toml(c).find("drift_time"), std::string::npos) << "defaults in the resolved case";
 
   // Each bad edit of the flume: {from, to, key named, reason}.
-  const std::array<std::array<const char*, 4>, 16> bad = {{
+  const std::array<std::array<const char*, 4>, 17> bad = {{
       {"wall = \"paddle\"", "wall = \"flap\"", "wavemaker.wall", "no geometry.wall"},
       {"[[0.0, 0.6], [0.0, 0.0]]", "[[0.0, 0.0], [0.0, 0.6]]", "wavemaker.wall", "from top to bottom"},
       {"height = 0.05", "height = -0.05", "wavemaker.height", "must be > 0"},
@@ -272,6 +276,7 @@ TEST(CaseFile, WavemakerAndGauges) {
       {"height = 0.05", "height = 0.24", "wavemaker.height", "breaking limit"},
       {"height = 0.05", "height = 0.02", "wavemaker.height", "not more than dx"},
       {"period = 1.5", "period = 1.5\norder = 3", "wavemaker.order", "must be 1"},
+      {"period = 1.5", "period = 1.5\norder = \"second\"", "wavemaker.order", "or \"auto\""},
       // A long wave in shallow water (kd = 0.27): its bound harmonic is 0.8 of the first.
       {"period = 1.5", "period = 4.0\norder = 2", "wavemaker.order", "below half the first"},
   }};
@@ -488,6 +493,8 @@ TEST(CaseFile, NumericsPresetGivesDefaultsThatTheCaseOverrides) {
   EXPECT_EQ(waves.sph.shepard.period, 0);                                // no Shepard filter
   ASSERT_EQ(waves.walls.size(), 4u);                                     // flume, paddle, mound, caisson
   for (const WallSpec& w : waves.walls) EXPECT_EQ(w.type, 1) << w.name;  // dummy_free_slip
+  EXPECT_EQ(ref.wavemaker->order, 1);                                    // the reference study's first-order paddle
+  EXPECT_EQ(waves.wavemaker->order, 2);  // Madsen's second-order motion (notes/flume_decay.md §29)
   // Everything else is case 8's.
   EXPECT_DOUBLE_EQ(waves.wavemaker->height, ref.wavemaker->height);
   EXPECT_EQ(waves.sph.kernel_correction, ref.sph.kernel_correction);
