@@ -536,6 +536,7 @@ RunAnalysis analyze_run(const std::string& dir, const AnalyzeOptions& opt) {
     r.depth = scene.piston->wave.depth;
     r.length = scene.piston->wave.length;
     r.height_factor = scene.piston->height_factor;
+    r.wavemaker_order = scene.piston->order;
   }
   r.z_swl = scene.sph.z_swl;
   r.rho0 = c.sph.rho0;

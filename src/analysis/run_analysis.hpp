@@ -121,6 +121,7 @@ struct RunAnalysis {
   double height = 0, period = 0, depth = 0, length = 0;  // the target wave: H, T, d, L (linear theory); d
                                                          // the still-water depth in every case
   double height_factor = 1;                              // the paddle made height_factor·H (calibration)
+  int wavemaker_order = 1;                               // its generation: first or second order (Madsen)
   double z_swl = 0;                                      // still-water level [m]
   double rho0 = 1000, gravity = 9.81;                    // [kg/m³], [m/s²]
   std::optional<BreakwaterSpec> breakwater;

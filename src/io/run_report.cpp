@@ -81,11 +81,14 @@ std::string force_markdown(const RunAnalysis& r) {
   return s;
 }
 
-// How the paddle's height was set: the target wave, or a calibrated factor of it.
+// How the paddle's wave was set: the target wave or a calibrated factor of it, by first- or second-order
+// wavemaker theory.
 std::string calibration_sentence(const RunAnalysis& r) {
-  if (r.height_factor == 1.0) return " The paddle made the target wave by wavemaker theory (no calibration).";
-  return fmt::format(" The paddle made {:.4f} × the target (wavemaker.height_factor, from `wavesph calibrate`).",
-                     r.height_factor);
+  const char* theory =
+      r.wavemaker_order == 2 ? "second-order wavemaker theory (Madsen 1971)" : "first-order wavemaker theory";
+  if (r.height_factor == 1.0) return fmt::format(" The paddle made the target wave by {} (no calibration).", theory);
+  return fmt::format(" The paddle made {:.4f} × the target (wavemaker.height_factor, from `wavesph calibrate`) by {}.",
+                     r.height_factor, theory);
 }
 
 // H_I beside the steady nonlinear wave: the first harmonic a correct wave of the target height has, and the
@@ -262,7 +265,8 @@ std::string run_json(const RunAnalysis& r) {
   j.begin_object("run").field("dir", r.dir).field("name", r.name).end_object();
   if (r.has_wave) {
     j.begin_object("wave").field("height", r.height).field("period", r.period).field("depth", r.depth);
-    j.field("length", r.length).end_object();
+    j.field("length", r.length).field("height_factor", r.height_factor).field("order", r.wavemaker_order);
+    j.end_object();
   } else {
     j.null_field("wave");
   }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,7 @@
 
 #include "analysis/run_analysis.hpp"
 #include "analysis/synthetic_run.hpp"
+#include "io/case_file.hpp"
 #include "io/csv_table.hpp"
 
 namespace wavesph {
@@ -53,6 +55,9 @@ TEST(AnalyzeRunReport, WritesTheReportFiles) {
   EXPECT_NE(md.find(fmt::format("Height reaching the structure: the incident H_I = {:.4f} m", r.incident->incident)),
             std::string::npos)
       << md;
+  EXPECT_NE(md.find("The paddle made the target wave by first-order wavemaker theory (no calibration)."),
+            std::string::npos)
+      << md;
   EXPECT_EQ(md.find("Formulas and loading regime"), std::string::npos)
       << "a flume has no [breakwater] for the formulas";
   const std::string json = slurp(dir + "/report/summary.json");
@@ -60,9 +65,30 @@ TEST(AnalyzeRunReport, WritesTheReportFiles) {
   EXPECT_NE(json.find(fmt::format("\"mean\": {}", r.cv.f1.mean)), std::string::npos);
   EXPECT_NE(json.find("\"formulas\": null"), std::string::npos);
   EXPECT_NE(json.find("\"breakwater\": null"), std::string::npos);
+  EXPECT_NE(json.find("\"height_factor\": 1,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"order\": 1\n"), std::string::npos) << json;
   EXPECT_NE(json.find("\"separated\": true"), std::string::npos) << json;
   EXPECT_NE(json.find("\"method\": \"incident_steady\""), std::string::npos);
   EXPECT_NE(json.find(fmt::format("\"H_I_steady_crest_to_trough\": {}", r.incident_steady_height)), std::string::npos);
+}
+
+// The report says how the paddle made its wave: the order of generation and the calibration factor, read
+// from the run's case.
+TEST(AnalyzeRunReport, SaysHowThePaddleMadeItsWave) {
+  const std::string dir = synthetic_run("paddle");
+  const Case c = load_case(dir + "/case.toml", {"wavemaker.order=2", "wavemaker.height_factor=1.05"});
+  std::ofstream(dir + "/case.toml") << resolved_toml(c);
+  const RunAnalysis r = analyze_run(dir, {});
+  EXPECT_EQ(r.wavemaker_order, 2);
+  write_run_report(r);
+  const std::string md = slurp(dir + "/report/summary.md");
+  EXPECT_NE(md.find("The paddle made 1.0500 × the target (wavemaker.height_factor, from `wavesph calibrate`) by "
+                    "second-order wavemaker theory (Madsen 1971)."),
+            std::string::npos)
+      << md;
+  const std::string json = slurp(dir + "/report/summary.json");
+  EXPECT_NE(json.find("\"height_factor\": 1.05,"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"order\": 2\n"), std::string::npos) << json;
 }
 
 }  // namespace
