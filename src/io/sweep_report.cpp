@@ -119,21 +119,22 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
       "in m; overtopping in m²/m per wave. Each run's own report: DIR/report/summary.md.\n\n",
       runs.size(), runs.front().options.t_from);
   md +=
-      "| run | d | H | T [s] | H_I / H | K_r | H at structure (measured as) | waves | F1 mean | F1 std | F1 max | "
-      "F2 mean | F2 std | F2 max | F2 waves | overtopping |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| run | d | H | T [s] | order | H_I / H | K_r | H at structure (measured as) | waves | F1 mean | F1 std | "
+      "F1 max | F2 mean | F2 std | F2 max | F2 waves | overtopping |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::string not_separated;
   for (const RunAnalysis* r : sorted) {
-    md += fmt::format("| {} | {} | {} | {:g} | {} | {} | {} ({}) | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
-                      r->name, num(r->depth, 3), num(r->height, 3), r->period, num(incident_share(*r), 3),
-                      num(reflection(*r), 2), num(r->structure_height(), 4), r->structure_height_method(),
-                      counted_waves(*r), num(r->cv.f1.mean, 1), num(r->cv.f1.std, 1), num(r->cv.f1.max, 1),
-                      num(r->cv.f2.mean, 1), num(r->cv.f2.std, 1), num(r->cv.f2.max, 1), r->cv.f2.count,
-                      sig(overtopping_per_wave(*r)));
+    md += fmt::format("| {} | {} | {} | {:g} | {} | {} | {} | {} ({}) | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+                      r->name, num(r->depth, 3), num(r->height, 3), r->period, r->wavemaker_order,
+                      num(incident_share(*r), 3), num(reflection(*r), 2), num(r->structure_height(), 4),
+                      r->structure_height_method(), counted_waves(*r), num(r->cv.f1.mean, 1), num(r->cv.f1.std, 1),
+                      num(r->cv.f1.max, 1), num(r->cv.f2.mean, 1), num(r->cv.f2.std, 1), num(r->cv.f2.max, 1),
+                      r->cv.f2.count, sig(overtopping_per_wave(*r)));
     if (!r->incident) not_separated += fmt::format("- {}: {}\n", r->name, r->separation_note);
   }
   md +=
-      "\nH_I is the incident wave's first-harmonic height, separated from the reflected wave (K_r) at the "
+      "\nThe order is the wavemaker's generation: 1 (first order) or 2 (with Madsen's second-order motion). "
+      "H_I is the incident wave's first-harmonic height, separated from the reflected wave (K_r) at the "
       "gauges in front of the structure; the height at the structure is the crest-to-trough height of the "
       "steady wave with that first harmonic (incident_steady), H_I itself (incident) or, where the waves are "
       "not separated, the zero-crossing height at the gauge nearest the structure (gauge; none without gauges).\n\n";
@@ -159,7 +160,7 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
   std::string csv =
       "run,dir,depth,height,period,H_structure,H_structure_method,waves,F1_mean,F1_std,F1_max,"
       "F1_min,F2_count,F2_mean,F2_std,F2_max,F2_min,overtopping_per_wave,goda_F,takahashi_F,"
-      "goda_F_measured,takahashi_F_measured,H_I,K_r,first_harmonic_share_of_steady_wave\n";
+      "goda_F_measured,takahashi_F_measured,H_I,K_r,first_harmonic_share_of_steady_wave,wavemaker_order\n";
   JsonWriter j;
   j.begin_object().field("t_from", runs.front().options.t_from).begin_array("runs");
   for (const RunAnalysis* r : sorted) {
@@ -173,9 +174,12 @@ void write_sweep_report(const std::vector<RunAnalysis>& runs, const std::string&
                      takahashi_F_measured(*r), incident_height(*r), reflection(*r), r->steady_first_harmonic_share}) {
       csv += fmt::format(",{}", v);
     }
+    csv += fmt::format(",{}", r->wavemaker_order);
     csv += "\n";
     j.begin_object().field("name", r->name).field("dir", r->dir).field("depth", r->depth).field("height", r->height);
-    j.field("period", r->period).field("H_structure", r->structure_height());
+    j.field("period", r->period)
+        .field("wavemaker_order", r->wavemaker_order)
+        .field("H_structure", r->structure_height());
     j.field("H_structure_method", r->structure_height_method()).field("waves", counted_waves(*r));
     j.field("H_I", incident_height(*r)).field("K_r", reflection(*r));
     j.field("first_harmonic_share_of_steady_wave", r->steady_first_harmonic_share);

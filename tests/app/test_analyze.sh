@@ -106,10 +106,10 @@ if /usr/bin/python3 -c "import numpy, matplotlib" 2> /dev/null; then
   [ -s "$work/err" ] && { echo "FAIL: warnings from the sweep's plots:"; cat "$work/err"; fail=1; }
   [ -s "$work/sweep_report/sweep_depth.png" ] || { echo "FAIL: no sweep_report/sweep_depth.png"; fail=1; }
   # These runs' gauges see no waves (nothing separated): no incident-wave plot. With separated waves
-  # written into sweep.csv (H_structure, its method, and the last three: H_I, K_r, the steady share), the
-  # script draws it.
+  # written into sweep.csv (H_structure, its method, and the three before the last, the wavemaker's order:
+  # H_I, K_r, the steady share), the script draws it.
   [ ! -e "$work/sweep_report/sweep_incident.png" ] || { echo "FAIL: sweep_incident.png without an H_I"; fail=1; }
-  awk -F, -v OFS=, 'NR > 1 { $6 = 0.11; $7 = "incident_steady"; $(NF - 2) = 0.105; $(NF - 1) = 0.5; $NF = 0.93 } { print }' \
+  awk -F, -v OFS=, 'NR > 1 { $6 = 0.11; $7 = "incident_steady"; $(NF - 3) = 0.105; $(NF - 2) = 0.5; $(NF - 1) = 0.93 } { print }' \
     "$work/sweep_report/sweep.csv" > "$work/sweep.csv" && mv "$work/sweep.csv" "$work/sweep_report/sweep.csv"
   expect 0 "" -- /usr/bin/python3 "$src/scripts/analyze_plots.py" --sweep "$work/sweep_report"
   [ -s "$work/err" ] && { echo "FAIL: warnings from analyze_plots.py --sweep:"; cat "$work/err"; fail=1; }

@@ -32,6 +32,7 @@ TEST(AnalyzeSweepReport, SweepTablesAgainstDepthAndHeight) {
   runs.push_back(analyze_run(no_gauges, {}));
   ASSERT_TRUE(runs[1].incident);
   ASSERT_FALSE(runs[3].incident);
+  runs[3].wavemaker_order = 2;  // as a run with second-order generation reads (test_run_report.cpp)
   const std::string out = (fs::path(WAVESPH_TEST_OUTPUT) / "analyze" / "sweep_report").string();
   EXPECT_EQ(default_sweep_dir(runs[0].dir + "/"), out);
   write_sweep_report(runs, out);
@@ -59,6 +60,9 @@ TEST(AnalyzeSweepReport, SweepTablesAgainstDepthAndHeight) {
       << first;
   EXPECT_NE(first.find(fmt::format(",{}", runs[1].steady_first_harmonic_share)), std::string::npos) << first;
   EXPECT_NE(fourth.find(",nan,nan"), std::string::npos) << fourth;
+  EXPECT_TRUE(header.ends_with(",wavemaker_order")) << header;  // the wavemaker's order, last
+  EXPECT_TRUE(first.ends_with(",1")) << first;
+  EXPECT_TRUE(fourth.ends_with(",2")) << fourth;
   EXPECT_NE(first.find(fmt::format(",{},", runs[1].cv.f1.mean)), std::string::npos);
   const std::string md = slurp(out + "/summary.md");
   EXPECT_NE(md.find("## Against depth, H = 0.100 m"), std::string::npos) << md;
@@ -68,12 +72,12 @@ TEST(AnalyzeSweepReport, SweepTablesAgainstDepthAndHeight) {
             std::string::npos);
   // The main table: H_I / H and K_r beside the height at the structure and how it was measured; the runs
   // not separated listed with the reason.
-  EXPECT_NE(md.find(fmt::format("| sweep_a | 0.286 | 0.100 | 1.3 | {:.3f} | {:.2f} | {:.4f} (incident_steady) |",
+  EXPECT_NE(md.find(fmt::format("| sweep_a | 0.286 | 0.100 | 1.3 | 1 | {:.3f} | {:.2f} | {:.4f} (incident_steady) |",
                                 runs[1].incident->incident / 0.10, runs[1].incident->coefficient,
                                 runs[1].structure_height())),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("| sweep_d | 0.346 | 0.140 | 1.3 | — | — | — (none) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| sweep_d | 0.346 | 0.140 | 1.3 | 2 | — | — | — (none) |"), std::string::npos) << md;
   EXPECT_NE(md.find("- sweep_d: no gauge series (series/gauges.csv)"), std::string::npos) << md;
   EXPECT_GT(runs[2].cv.f1.mean, runs[0].cv.f1.mean);
   const std::string json = slurp(out + "/summary.json");
