@@ -86,7 +86,7 @@ std::string force_markdown(const RunAnalysis& r) {
 std::string calibration_sentence(const RunAnalysis& r) {
   const char* theory =
       r.wavemaker_order == 2 ? "second-order wavemaker theory (Madsen 1971)" : "first-order wavemaker theory";
-  if (r.height_factor == 1.0) return fmt::format(" The paddle made the target wave by {} (no calibration).", theory);
+  if (r.height_factor == 1.0) return fmt::format(" The paddle made the target wave by {}; no calibration.", theory);
   return fmt::format(" The paddle made {:.4f} × the target (wavemaker.height_factor, from `wavesph calibrate`) by {}.",
                      r.height_factor, theory);
 }

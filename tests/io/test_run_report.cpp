@@ -55,7 +55,7 @@ TEST(AnalyzeRunReport, WritesTheReportFiles) {
   EXPECT_NE(md.find(fmt::format("Height reaching the structure: the incident H_I = {:.4f} m", r.incident->incident)),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("The paddle made the target wave by first-order wavemaker theory (no calibration)."),
+  EXPECT_NE(md.find("The paddle made the target wave by first-order wavemaker theory; no calibration."),
             std::string::npos)
       << md;
   EXPECT_EQ(md.find("Formulas and loading regime"), std::string::npos)
