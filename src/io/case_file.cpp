@@ -340,23 +340,17 @@ void read_monitor(TomlSection sec, Case& c) {
   sec.finish();
 }
 
-// Second-order generation assumes a wave whose bound second harmonic is a small correction to the first:
-// beyond half of it the second-order expansion is no longer one (case 8's wave: 0.25, case 1's: 0.65).
-constexpr double kMaxBoundHarmonicRatio = 0.5;
-double bound_harmonic_ratio(const LinearWave& wave, const WavemakerSpec& w) {
-  return stokes_second_harmonic(wave) / (0.5 * w.height);
-}
-
 // The wave the paddle makes at the case's depth (linear theory), refused where the particles cannot carry
 // it or where it would break at the paddle. A wave needs L ≥ 10 dx: the kernel spans 2h ≈ 3.7 dx, so a
 // shorter one is under three kernel widths long; and H > dx, or its crest and trough lie within one row
 // of particles (the shipped cases have 8–12 per height). The steepness limit is Miche's (1944),
 // H/L = 0.142·tanh(kd): a steeper wave breaks, which linear theory and the piston's transfer function
-// (physics/linear_waves.hpp) do not describe.
-void check_wave(TomlSection& sec, const Case& c, const WavemakerSpec& w) {
+// (physics/linear_waves.hpp) do not describe. None without water above the bed: the geometry refuses
+// that case (build_scene).
+std::optional<LinearWave> check_wave(TomlSection& sec, const Case& c, const WavemakerSpec& w) {
   constexpr double kMinPerWavelength = 10, kMinPerHeight = 1, kMiche = 0.142;
   const double d = c.depth();
-  if (!(d > 0)) return;  // no water above the bed: the geometry refuses the case (build_scene)
+  if (!(d > 0)) return std::nullopt;
   const LinearWave wave = linear_wave(w.height, w.period, d, c.gravity);
   const double dx = c.sph.dx;
   sec.check(wave.length >= kMinPerWavelength * dx, "period",
@@ -372,12 +366,34 @@ void check_wave(TomlSection& sec, const Case& c, const WavemakerSpec& w) {
             fmt::format("H = {:g} m is not more than dx = {:g} m: the particles cannot resolve the wave (the "
                         "shipped cases have 8–12 particles per height)",
                         w.height, dx));
-  if (w.order == 2) {
-    const double ratio = bound_harmonic_ratio(wave, w);
+  return wave;
+}
+
+// wavemaker.order: 1, 2, or "auto": 2 where the wave allows it, else 1 (for a study whose shallowest cases
+// lie beyond second-order theory, cases 1 and 2 of the reference study). Second-order generation assumes a
+// wave whose bound second harmonic is a small correction to the first: beyond half of it the second-order
+// expansion is no longer one (case 8's wave: 0.25, case 1's: 0.65).
+void read_order(TomlSection& sec, WavemakerSpec& w, const std::optional<LinearWave>& wave) {
+  constexpr double kMaxBoundHarmonicRatio = 0.5;
+  constexpr std::string_view kReason =
+      "must be 1 (first-order generation), 2 (with Madsen's second-order motion) or \"auto\" (2 where the wave "
+      "allows it)";
+  const bool automatic = sec.is_text("order");
+  if (automatic) {
+    sec.check(sec.text("order") == "auto", "order", kReason);
+  } else {
+    w.order = static_cast<int>(sec.integer("order", 1));
+    sec.check(w.order == 1 || w.order == 2, "order", kReason);
+  }
+  if (!wave) return;
+  const double ratio = stokes_second_harmonic(*wave) / (0.5 * w.height);
+  if (automatic) {
+    w.order = ratio <= kMaxBoundHarmonicRatio ? 2 : 1;
+  } else if (w.order == 2) {
     sec.check(ratio <= kMaxBoundHarmonicRatio, "order",
               fmt::format("second-order generation needs the bound second harmonic below half the first; this "
                           "wave's is {:.3g} of it (H = {:g} m, L = {:.4g} m, d = {:.4g} m): use order = 1",
-                          ratio, w.height, wave.length, wave.depth));
+                          ratio, w.height, wave->length, wave->depth));
   }
 }
 
@@ -402,22 +418,7 @@ void read_wavemaker(TomlSection sec, Case& c) {
   sec.check(w.height > 0, "height", "must be > 0 [m]");
   w.period = sec.real("period");
   sec.check(w.period > 0, "period", "must be > 0 [s]");
-  // "auto": second order where the wave allows it, else first — for a study whose shallowest cases lie
-  // beyond second-order theory (cases 1 and 2 of the reference study).
-  constexpr std::string_view kOrderReason =
-      "must be 1 (first-order generation), 2 (with Madsen's second-order motion) or \"auto\" (2 where the wave "
-      "allows it)";
-  if (sec.is_text("order")) {
-    sec.check(sec.text("order") == "auto", "order", kOrderReason);
-    const double d = c.depth();
-    w.order = d > 0 && bound_harmonic_ratio(linear_wave(w.height, w.period, d, c.gravity), w) <= kMaxBoundHarmonicRatio
-                  ? 2
-                  : 1;
-  } else {
-    w.order = static_cast<int>(sec.integer("order", 1));
-    sec.check(w.order == 1 || w.order == 2, "order", kOrderReason);
-  }
-  check_wave(sec, c, w);
+  read_order(sec, w, check_wave(sec, c, w));
   w.ramp = sec.real("ramp", 2.0 * w.period);
   sec.check(w.ramp >= 0, "ramp", "must be ≥ 0 [s] (0 = no ramp)");
   w.absorption = sec.flag("absorption", true);

@@ -83,7 +83,7 @@ std::string force_markdown(const RunAnalysis& r) {
 
 // How the paddle's wave was set: the target wave or a calibrated factor of it, by first- or second-order
 // wavemaker theory.
-std::string calibration_sentence(const RunAnalysis& r) {
+std::string paddle_sentence(const RunAnalysis& r) {
   const char* theory =
       r.wavemaker_order == 2 ? "second-order wavemaker theory (Madsen 1971)" : "first-order wavemaker theory";
   if (r.height_factor == 1.0) return fmt::format(" The paddle made the target wave by {}; no calibration.", theory);
@@ -135,7 +135,7 @@ std::string gauges_markdown(const RunAnalysis& r) {
           "\nHeight reaching the structure: the incident H_I = {} m, {:.2f} × the target (a "
           "first-harmonic height). The zero-crossing heights above hold the reflected wave too, and "
           "near a node of the standing wave a gauge counts two waves a period.{}{}\n\n",
-          num(w.incident, 4), w.incident / r.height, steady_wave_sentence(r), calibration_sentence(r));
+          num(w.incident, 4), w.incident / r.height, steady_wave_sentence(r), paddle_sentence(r));
     } else {
       s += fmt::format("\nIncident and reflected waves not separated: {}.\n", r.separation_note);
       if (r.structure_gauge) {
@@ -143,7 +143,7 @@ std::string gauges_markdown(const RunAnalysis& r) {
         s += fmt::format(
             "\nHeight reaching the structure: H = {} m at {} (the gauge nearest the structure), "
             "{:.2f} × the target; it holds the reflected wave too.{}\n",
-            num(g.mean, 4), g.name, g.mean / r.height, calibration_sentence(r));
+            num(g.mean, 4), g.name, g.mean / r.height, paddle_sentence(r));
       }
       s += "\n";
     }
