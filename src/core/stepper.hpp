@@ -58,11 +58,14 @@ class StepObserver {
  public:
   virtual ~StepObserver() = default;
   virtual void after_step(const Clock& clock) = 0;
+  // Before the step that ends the run at t_end, shortened to land on it (run_time_loop).
+  virtual void before_last_step(const Clock&) {}
   virtual bool stop_requested() { return false; }
 };
 
 // Steps until clock.t reaches t_end (the last step is shortened to land on it) or the observer asks
-// to stop.
+// to stop. The observer hears of the last step before it is taken, when the time step of the step before
+// (clock.dt_next) says that it is the last.
 void run_time_loop(Stepper& stepper, Clock& clock, double t_end, StepObserver& observer);
 
 // Times closer to t_end than this are taken as t_end (double rounding of a sum of ~10^6 steps) [s].

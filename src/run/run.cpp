@@ -104,7 +104,7 @@ void log_header(RunLog& log, const Case& c, const Scene& scene, const Stepper& s
 
 // The time loop of a new or resumed run, from `clock` to t_end (or the step limit, or a signal); the
 // last checkpoint is written before the final samples (so that a resumed run drops them and continues
-// as if it had not stopped).
+// as if it had not stopped), and at t_end before the last step (RunObserver::before_last_step).
 RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, RunLog& log, RunSummary sum, double t_end,
                  const fs::path& dir) {
   Clock& clock = sum.clock;
@@ -112,7 +112,7 @@ RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, RunLog&
   const auto t0 = std::chrono::steady_clock::now();
   try {
     run_time_loop(stepper, clock, t_end, obs);
-    obs.checkpoint(clock);
+    obs.final_checkpoint(clock);
     sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     obs.output(clock, true);
   } catch (const NumericalFailure& e) {

@@ -36,6 +36,7 @@ MonitorScale monitor_scale(const Case& c, const Scene& scene) {
 RunObserver::RunObserver(const Case& c, const Scene& scene, Stepper& stepper, const fs::path& dir, RunLog& log,
                          std::FILE* console, double t_end, std::optional<std::uint64_t> max_steps, bool resume)
     : c_(c),
+      t_end_(t_end),
       case_text_(resolved_toml(c)),
       stepper_(stepper),
       dir_(dir),
@@ -63,11 +64,12 @@ void RunObserver::after_step(const Clock& clock) {
   for (const NumericalEvent& e : monitor_.check(stepper_.particles(), clock)) record(e);
   output(clock, false);
   const double wall = c_.checkpoint.wall_interval;
-  if (checkpoints_.due(clock.t) ||
+  const bool due =
+      checkpoints_.due(clock.t) ||
       (wall > 0 &&
-       std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_wall_).count() >= wall)) {
-    checkpoint(clock);
-  }
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - last_checkpoint_wall_).count() >= wall);
+  // At t_end the end's checkpoint precedes this last, shortened step (before_last_step).
+  if (due && !at_end(clock)) checkpoint(clock);
   progress_.update(clock.t, clock.step);
   const std::string line = log_progress_.update(clock.t, clock.step);
   if (!line.empty()) log_.line(line, false);
@@ -143,6 +145,13 @@ void RunObserver::checkpoint(const Clock& clock) {
                         std::chrono::duration<double>(last_checkpoint_wall_ - t0).count()),
             false);
 }
+
+void RunObserver::final_checkpoint(const Clock& clock) {
+  if (at_end(clock) && last_checkpoint_step_ + 1 == clock.step && !last_checkpoint_.empty()) return;
+  checkpoint(clock);
+}
+
+bool RunObserver::at_end(const Clock& clock) const { return t_end_ - clock.t <= end_time_tolerance(t_end_); }
 
 void RunObserver::output(const Clock& clock, bool final) {
   last_step_ = clock.step;

@@ -41,6 +41,10 @@ class RunObserver final : public StepObserver {
               std::FILE* console, double t_end, std::optional<std::uint64_t> max_steps, bool resume);
 
   void after_step(const Clock& clock) override;
+  // The checkpoint of the run's end: written before the last step, which is shortened to land on t_end, so
+  // that a run resumed to a later end goes on from it as an uninterrupted longer run does (its step not
+  // shortened) and gives the same bits.
+  void before_last_step(const Clock& clock) override { checkpoint(clock); }
   bool stop_requested() override;
   bool stopped_by_file() const { return stop_file_; }
 
@@ -55,6 +59,9 @@ class RunObserver final : public StepObserver {
   // Writes a checkpoint of the state after the step just taken (unless one is there already); the monitor
   // has checked that state (after_step), so a checkpoint is never of a state that is not physical.
   void checkpoint(const Clock& clock);
+  // After the loop: a checkpoint of the state it stopped at, unless that state is the end t_end and the
+  // checkpoint before its last step is there (before_last_step).
+  void final_checkpoint(const Clock& clock);
   const std::string& last_checkpoint() const { return last_checkpoint_; }
   // Writes the samples due at clock.t (all of them when `final`).
   void output(const Clock& clock, bool final);
@@ -66,7 +73,11 @@ class RunObserver final : public StepObserver {
  private:
   static std::string snapshot_name(std::uint64_t i);
 
+  // clock.t is the end of the run (its last step landed on t_end).
+  bool at_end(const Clock& clock) const;
+
   const Case& c_;
+  double t_end_;           // [s]
   std::string case_text_;  // the resolved case, stored in checkpoints
   Stepper& stepper_;
   std::filesystem::path dir_;

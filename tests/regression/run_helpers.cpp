@@ -31,11 +31,13 @@ RunSummary run_quiet(const Case& c, const std::string& name, int threads, std::o
   return run_case(c, opt);
 }
 
-RunSummary resume_quiet(const std::string& dir, int threads, std::optional<std::uint64_t> max_steps) {
+RunSummary resume_quiet(const std::string& dir, int threads, std::optional<std::uint64_t> max_steps,
+                        std::optional<double> end_time) {
   RunOptions opt;
   opt.out_dir = dir;
   opt.threads = threads;
   opt.max_steps = max_steps;
+  opt.end_time = end_time;
   opt.console = nullptr;
   return resume_run(opt);
 }

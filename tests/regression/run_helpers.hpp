@@ -17,7 +17,8 @@ std::string fresh_dir(const std::string& name);
 // Runs quietly into fresh_dir(name).
 RunSummary run_quiet(const Case& c, const std::string& name, int threads, std::optional<std::uint64_t> max_steps = {});
 // `wavesph resume DIR`, quietly.
-RunSummary resume_quiet(const std::string& dir, int threads, std::optional<std::uint64_t> max_steps = {});
+RunSummary resume_quiet(const std::string& dir, int threads, std::optional<std::uint64_t> max_steps = {},
+                        std::optional<double> end_time = {});
 
 using Csv = CsvTable;
 Csv read_csv(const std::string& path);  // read_csv_table, kept under its short name

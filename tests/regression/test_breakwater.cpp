@@ -159,7 +159,7 @@ TEST(Breakwater, DemoResumedFromItsLastButOneCheckpointGivesTheSameBits) {
     fs::copy(straight + "/" + sub, dir + "/" + sub, fs::copy_options::recursive);
   }
   const std::vector<std::string> checkpoints = list_checkpoints(dir);  // newest first
-  ASSERT_EQ(checkpoints.size(), 2u);                                   // t = 6 s and the end
+  ASSERT_EQ(checkpoints.size(), 2u);  // t = 6 s and the one before the last step (shortened to land on the end)
   fs::remove(checkpoints.front());
   const RunSummary sum = resume_quiet(dir, 2);
   EXPECT_EQ(sum.threads, 2);

@@ -78,6 +78,20 @@ TEST_F(Restart, ResumedTwiceFromTheMiddleOfAnInterval) {
   expect_same_outputs(straight(), out("restart_thirds"), kSeries);
 }
 
+TEST_F(Restart, RunExtendedPastItsEndGivesTheSameBitsAsOneLongerRun) {
+  // A run to time.end = 0.03 s, whose last step is shortened to land on it, resumed to 0.07 s
+  // (`resume --end-time`), gives the bytes of one run to 0.07 s: the extension goes on from the checkpoint
+  // before that shortened step, with the step the longer run takes there.
+  constexpr double kEnd = 0.03, kLonger = 0.07;  // [s]
+  const RunSummary first = run_quiet(coarse_breakwater({"time.end=0.03"}), "restart_extended", 1);
+  EXPECT_DOUBLE_EQ(first.clock.t, kEnd);
+  const RunSummary second = resume_quiet(out("restart_extended"), 1, std::nullopt, kLonger);
+  EXPECT_DOUBLE_EQ(second.clock.t, kLonger);
+  const RunSummary straight = run_quiet(coarse_breakwater({"time.end=0.07"}), "restart_extended_straight", 1);
+  EXPECT_EQ(second.clock.step, straight.clock.step);
+  expect_same_outputs(out("restart_extended_straight"), out("restart_extended"), kSeries);
+}
+
 // The demo at dx = 0.03 with `sets`: N steps on one thread, then a resume for N more on two, gives the bytes
 // of 2N steps straight on one (the restart and the thread-count identity at once). Runs NAME_straight and
 // NAME_halves.
