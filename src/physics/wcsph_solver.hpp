@@ -196,8 +196,9 @@ class WcsphSolver final : public Stepper {
           .name = "through_wall", .t = clock.t, .step = clock.step, .particle = s_.id[i], .x = s_.x[i], .z = s_.z[i]};
       e.message = fmt::format(
           "fluid particle {} went through a wall at x = {:.6g} m, z = {:.6g} m, t = {:.6f} s (step {}). Likely cause: "
-          "the wall's repulsion (or its dummy particles' pressure) too weak for the impact; lower numerics.cfl or "
-          "raise fluid.sound_speed_coefficient",
+          "the wall's repulsion (or its dummy particles' pressure) too weak for the impact; lower numerics.cfl (a "
+          "run goes on from its last checkpoint with the lower one set in DIR/case.toml: `wavesph resume DIR`) or "
+          "raise fluid.sound_speed_coefficient (from the start)",
           s_.id[i], s_.x[i], s_.z[i], clock.t, clock.step);
       throw NumericalFailure(std::move(e));
     }

@@ -166,12 +166,15 @@ RunSummary drive(const Scene& scene, Stepper& stepper, RunObserver& obs, RunLog&
   return sum;
 }
 
-// The resolved case without what may change between a run and its resumption (the end time and the
-// checkpoint keys), as text.
+// The resolved case without what may change between a run and its resumption (the end time, the CFL
+// number and the checkpoint keys), as text. A new CFL number changes the time step from the resumption on
+// and nothing of the state: the way on for a run stopped by an impact (a particle through a wall), from
+// its last checkpoint instead of from t = 0 (notes/flume_decay.md §31).
 std::string physics_of(const Case& c) {
   toml::table t = c.resolved;
   t.erase("checkpoint");
   if (toml::table* time = t["time"].as_table()) time->erase("end");
+  if (toml::table* numerics = t["numerics"].as_table()) numerics->erase("cfl");
   std::stringstream ss;
   ss << t;
   return ss.str();
@@ -233,11 +236,18 @@ RunSummary resume_run(const RunOptions& opt) {
                     "differ from an uninterrupted run's",
                     ck.path(), ck.build(), build_id()));
   }
-  if (physics_of(parse_case(ck.case_text(), ck.path())) != physics_of(c)) {
+  const Case at_checkpoint = parse_case(ck.case_text(), ck.path());
+  if (physics_of(at_checkpoint) != physics_of(c)) {
     throw InputError(
-        fmt::format("{}: the case is no longer the one of checkpoint {} (only time.end and "
+        fmt::format("{}: the case is no longer the one of checkpoint {} (only time.end, numerics.cfl and "
                     "[checkpoint] may change between a run and its resumption)",
                     (dir / "case.toml").string(), ck.path()));
+  }
+  if (at_checkpoint.sph.cfl != c.sph.cfl) {
+    warn(
+        fmt::format("numerics.cfl is {:g} in {}, {:g} in checkpoint {}: the run goes on with the new time step; "
+                    "from here its bits are those of neither case run from the start",
+                    c.sph.cfl, (dir / "case.toml").string(), at_checkpoint.sph.cfl, ck.path()));
   }
   const double t_end = opt.end_time.value_or(c.t_end);
   {
@@ -262,6 +272,9 @@ RunSummary resume_run(const RunOptions& opt) {
     stepper->visit_state(v);
     obs.visit_state(v);
   });
+  // The step the checkpoint proposed for the next step is cfl·min(…) (wcsph_solver.hpp): under a new CFL
+  // number, in proportion.
+  sum.clock.dt_next *= c.sph.cfl / at_checkpoint.sph.cfl;
   obs.restore_outputs();
   obs.start(sum.clock, ck.path());
   log.line(fmt::format("resumed from {} at t = {:.6g} s, step {}", ck.path(), sum.clock.t, sum.clock.step));

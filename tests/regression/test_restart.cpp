@@ -212,27 +212,39 @@ TEST_F(Restart, DamagedCheckpointsAreSkippedWithAWarningAndNoneValidIsRefused) {
   }
 }
 
-TEST_F(Restart, AChangedCaseIsRefusedButANewEndTimeIsNot) {
+TEST_F(Restart, AChangedCaseIsRefusedButANewEndTimeOrCflIsNot) {
   run_quiet(coarse_breakwater(), "restart_changed", 1, 20);
   const std::string dir = out("restart_changed");
   const std::string original = read_file(dir + "/case.toml");
-  std::string changed = original;
-  const std::size_t at = changed.find("cfl = ");
-  ASSERT_NE(at, std::string::npos);
-  changed.replace(at, 6, "cfl = 0.1 # was ");
-  std::ofstream(dir + "/case.toml") << changed;
+  const auto with = [&](const std::string& text, const std::string& from, const std::string& to) {
+    std::string changed = text;
+    const std::size_t at = changed.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) changed.replace(at, from.size(), to);
+    return changed;
+  };
+  std::ofstream(dir + "/case.toml") << with(original, "sound_speed_coefficient = 16.0",
+                                            "sound_speed_coefficient = 20.0");
   try {
     resume_quiet(dir, 1, 1);
-    ADD_FAILURE() << "resumed with another CFL number";
+    ADD_FAILURE() << "resumed with another sound speed";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("no longer the one of checkpoint"), std::string::npos) << e.what();
   }
-  std::string later = original;
-  const std::size_t end = later.find("end = 8.0");
-  ASSERT_NE(end, std::string::npos);
-  later.replace(end, 9, "end = 9.0");
+  const std::string later = with(original, "end = 8.0", "end = 9.0");
   std::ofstream(dir + "/case.toml") << later;
   EXPECT_EQ(resume_quiet(dir, 1, 1).clock.step, 21u);
+  // A new CFL number (the way on for a run stopped in an impact): the first step after the resumption is
+  // already in proportion to it, and log.txt says that the run changed.
+  const std::string twin = out("restart_changed_twin");
+  fs::remove_all(twin);
+  fs::copy(dir, twin, fs::copy_options::recursive);
+  const double dt_same = resume_quiet(twin, 1, 1).clock.dt;
+  std::ofstream(dir + "/case.toml") << with(later, "cfl = ", "cfl = 0.1 # was ");
+  const RunSummary lower = resume_quiet(dir, 1, 1);
+  EXPECT_EQ(lower.clock.step, 22u);
+  EXPECT_DOUBLE_EQ(lower.clock.dt, 0.5 * dt_same);
+  EXPECT_NE(read_file(dir + "/log.txt").find("numerics.cfl is 0.1 in"), std::string::npos);
 }
 
 }  // namespace
