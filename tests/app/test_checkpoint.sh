@@ -120,7 +120,7 @@ done
 
 # A changed case is refused with status 2, naming the checkpoint.
 cp -r "$work/ref" "$work/changed"
-sed -i 's/^cfl = .*/cfl = 0.1/' "$work/changed/case.toml"
+sed -i 's/^sound_speed_coefficient = .*/sound_speed_coefficient = 20.0/' "$work/changed/case.toml"
 expect 2 "case.toml: the case is no longer the one of checkpoint .*checkpoint_[0-9]+\.h5" -- \
   "$exe" resume "$work/changed" --threads 1
 one_line
