@@ -17,7 +17,15 @@
 // The time step's μ_ab counts these pairs too. The kernel correction and the density diffusion act between
 // fluid particles only; XSPH does not see the walls. A fluid particle half a spacing beyond the last row
 // (WallFrame::behind_by with the particle's wall_leak_depth; every layer carries its row's normal) is flagged
-// as leaked: between the rows it is still pushed back by the wall's pressure.
+// as leaked.
+// The guard: a fluid particle that has crossed a row (behind a wall particle by less than a spacing, within
+// the footprint |ξ| < Δb of it) is pushed back out along the row's normal by the repulsive wall's force at
+// contact (repulsive_wall.hpp, R at q → 0, with ε = 0.02 + ε(u⊥)): the dummy particles' pressure alone does
+// not hold a particle that the front of an impact drives into the rows, since rows on both sides of it push
+// it and, in tension in the run-up with no fluid around it, it has no pressure of its own; such a particle
+// was carried up the caisson's face through all three rows (notes/flume_decay.md §31). A fluid particle at
+// rest stands a spacing in front of the first row, never behind one, so the guard acts only on particles
+// that have crossed and leaves every other state as it is.
 #pragma once
 
 #include <algorithm>
@@ -31,6 +39,7 @@
 #include "core/particles.hpp"
 #include "physics/eos.hpp"
 #include "physics/pair_record.hpp"
+#include "physics/repulsive_wall.hpp"
 #include "physics/sph_params.hpp"
 #include "physics/viscosity.hpp"
 
@@ -45,7 +54,9 @@ struct DummyWall {
   double four_h2 = 0;          // (2h)² [m²]
   double eta2 = 0;             // η² [m²]
   double g = 0;                // gravity along z [m/s²]
+  double dx = 0;               // the rows' spacing [m]
   LaminarViscosity viscosity;  // the no-slip wall's viscous term, with the fluid's ν0
+  RepulsiveWall guard;         // its force at contact pushes a particle that has crossed a row back out
 
   static DummyWall from(const SphParams& p) {
     DummyWall w;
@@ -53,7 +64,9 @@ struct DummyWall {
     w.four_h2 = 4.0 * p.h * p.h;
     w.eta2 = p.eta2();
     w.g = p.g;
+    w.dx = p.dx;
     w.viscosity = {p.nu0, p.eta2()};
+    w.guard = RepulsiveWall::from(p);
     return w;
   }
 
@@ -118,7 +131,9 @@ struct DummyWall {
   void add_pair(const FluidSelf& a, const Pair& q, const Particles& s, const Kernel& kernel, bool track_caisson,
                 PairSums& sums) const {
     const std::uint32_t j = q.j;
-    if (WallFrame::of(q, s).behind_by(s.wall_leak_depth[j])) sums.leak = true;
+    const WallFrame w = WallFrame::of(q, s);
+    if (w.behind_by(s.wall_leak_depth[j])) sums.leak = true;
+    if (w.psi < 0.0 && w.psi > -dx) add_guard(a, w, s, j, track_caisson, sums);
     if (q.r2 >= four_h2) return;
     const FluidPair p = FluidPair::of(a, q, s, kernel, eta2);  // with the wall's own velocity and ρ_w
     sums.drho += p.m_j * p.f * p.vdotr;
@@ -137,6 +152,18 @@ struct DummyWall {
     sums.az += fz;
     if (track_caisson && s.kind[j] == Kind::kCaisson) sums.ax_caisson += fx;
     sums.mu_max = std::max(sums.mu_max, p.mu(h, a.rho));
+  }
+
+  // The guard's push on fluid particle a, behind wall particle j by less than a spacing (frame w).
+  void add_guard(const FluidSelf& a, const WallFrame& w, const Particles& s, std::uint32_t j, bool track_caisson,
+                 PairSums& sums) const {
+    if (std::abs(w.xi) >= w.db) return;
+    const double u_perp = (a.vx - s.vx[j]) * w.nx + (a.vz - s.vz[j]) * w.nz;
+    const double f = guard.radial(w.psi, a.c) * RepulsiveWall::footprint(w.xi, w.db) *
+                     (kSurfaceDepthFactor + guard.approach_factor(u_perp));
+    sums.ax += f * w.nx;
+    sums.az += f * w.nz;
+    if (track_caisson && s.kind[j] == Kind::kCaisson) sums.ax_caisson += f * w.nx;
   }
 };
 

@@ -75,16 +75,21 @@ struct RepulsiveWall {
     return w;
   }
 
+  // R [m/s²] at normal distance psi < 2h (below kQMin·2h, behind the wall too, its value at kQMin) for a
+  // fluid particle of sound speed c_a.
+  double radial(double psi, double c_a) const {
+    const double qc = std::max(psi / two_h, kQMin);
+    return a_over_c2 * c_a * c_a * (1.0 - qc) / std::sqrt(qc);
+  }
+  // P at tangential offset xi, |xi| < db.
+  static double footprint(double xi, double db) { return 0.5 * (1.0 + std::cos(kPi * std::abs(xi) / db)); }
+  // ε(u⊥) for the normal relative velocity u_perp.
+  double approach_factor(double u_perp) const { return u_perp < 0.0 ? std::min(1.0, -40.0 * u_perp * inv_c0) : 0.0; }
+
   // Magnitude of f along n [m/s²] for normal distance psi > 0 and tangential offset xi.
   double magnitude(double psi, double xi, double db, double c_a, double eps_z, double u_perp, double vk2) const {
-    const double q = psi / two_h;
-    const double abs_xi = std::abs(xi);
-    if (q >= 1.0 || abs_xi >= db) return 0.0;
-    const double qc = std::max(q, kQMin);
-    const double r = a_over_c2 * c_a * c_a * (1.0 - qc) / std::sqrt(qc);
-    const double p = 0.5 * (1.0 + std::cos(kPi * abs_xi / db));
-    const double eps_u = u_perp < 0.0 ? std::min(1.0, -40.0 * u_perp * inv_c0) : 0.0;
-    return r * p * (eps_z + vk2 * inv_2gd + eps_u);
+    if (psi / two_h >= 1.0 || std::abs(xi) >= db) return 0.0;
+    return radial(psi, c_a) * footprint(xi, db) * (eps_z + vk2 * inv_2gd + approach_factor(u_perp));
   }
 
   // Wall particle q.j on fluid particle a: the push f (and the caisson's share of it when track_caisson),

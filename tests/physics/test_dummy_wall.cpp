@@ -411,5 +411,34 @@ TEST(DummyWall, AFluidParticleBeyondTheLastRowIsFlaggedAsLeaked) {
   EXPECT_TRUE(flagged_as_leaked(0.05, -2.6 * kDx));
 }
 
+// A lone particle in tension (ρ = 0.975 ρ0) between the second and the third (last) row of a vertical dummy
+// wall, carried up along it at 1.9 m/s and into it at 0.42 m/s: the particle that went through the
+// caisson's face in case 4's impact (notes/flume_decay.md §31). Moving away from the wall's particles, which
+// are all on its fluid side now, it expands, has no pressure, and the rows do not hold it: without the
+// guard it leaves through the back of the wall, flagged as leaked. The guard stops it and pushes it back in
+// front of the first row within 60 ms (its push at rest, 0.02·R at contact ≈ 48 m/s² here, moves it the
+// 16 mm out in about 26 ms).
+TEST(DummyWall, AParticleDrivenIntoTheRowsIsPushedBackOut) {
+  SphParams prm = params();
+  prm.droplet_relaxation = true;
+  Particles s;
+  for (int l = 0; l < 3; ++l) {
+    for (int j = -4; j <= 40; ++j) push_wall(s, type_of<Slip::kFree>(), Kind::kWall, -l * kDx, 0.05 + j * kDx, 1, 0, l);
+  }
+  const std::size_t k = s.push(Kind::kFluid, -1.6 * kDx, 0.1, kRho0 * kDx * kDx, 0.975 * kRho0);
+  s.vx[k] = -0.42;
+  s.vz[k] = 1.9;
+  const std::uint32_t id = s.id[k];
+  const DropForces forces(prm, LaminarViscosity::from(prm));
+  CellIndex cells;
+  const double dt = prm.rest_step();
+  double t_out = -1.0;
+  for (double t = 0; t < 0.06 && t_out < 0; t += dt) {
+    ASSERT_FALSE(euler_step(s, forces, cells, dt)) << "flagged as leaked at t = " << t << " s";
+    if (s.x[index_of(s, id)] > 0.0) t_out = t;
+  }
+  EXPECT_GT(t_out, 0.0) << "still behind the first row after 60 ms, at x = " << s.x[index_of(s, id)] << " m";
+}
+
 }  // namespace
 }  // namespace wavesph
