@@ -133,7 +133,7 @@ struct DummyWall {
     const std::uint32_t j = q.j;
     const WallFrame w = WallFrame::of(q, s);
     if (w.behind_by(s.wall_leak_depth[j])) sums.leak = true;
-    if (w.psi < 0.0 && w.psi > -dx) add_guard(a, w, s, j, track_caisson, sums);
+    if (w.crossed(dx)) add_guard(a, w, s, j, track_caisson, sums);
     if (q.r2 >= four_h2) return;
     const FluidPair p = FluidPair::of(a, q, s, kernel, eta2);  // with the wall's own velocity and ρ_w
     sums.drho += p.m_j * p.f * p.vdotr;
@@ -148,22 +148,17 @@ struct DummyWall {
       fx += lam * (a.vx - s.ux[j]);
       fz += lam * (a.vz - s.uz[j]);
     }
-    sums.ax += fx;
-    sums.az += fz;
-    if (track_caisson && s.kind[j] == Kind::kCaisson) sums.ax_caisson += fx;
+    sums.add_wall(fx, fz, track_caisson && s.kind[j] == Kind::kCaisson);
     sums.mu_max = std::max(sums.mu_max, p.mu(h, a.rho));
   }
 
-  // The guard's push on fluid particle a, behind wall particle j by less than a spacing (frame w).
+  // The guard's push on fluid particle a, which has crossed wall particle j's row (frame w).
   void add_guard(const FluidSelf& a, const WallFrame& w, const Particles& s, std::uint32_t j, bool track_caisson,
                  PairSums& sums) const {
-    if (std::abs(w.xi) >= w.db) return;
     const double u_perp = (a.vx - s.vx[j]) * w.nx + (a.vz - s.vz[j]) * w.nz;
     const double f = guard.radial(w.psi, a.c) * RepulsiveWall::footprint(w.xi, w.db) *
                      (kSurfaceDepthFactor + guard.approach_factor(u_perp));
-    sums.ax += f * w.nx;
-    sums.az += f * w.nz;
-    if (track_caisson && s.kind[j] == Kind::kCaisson) sums.ax_caisson += f * w.nx;
+    sums.add_wall(f * w.nx, f * w.nz, track_caisson && s.kind[j] == Kind::kCaisson);
   }
 };
 

@@ -84,6 +84,9 @@ struct WallFrame {
   // a is more than `depth` behind the wall particle, by less than a spacing more, within half a spacing along
   // it (the layers of a dummy wall: depth reaches half a spacing beyond the last row).
   bool behind_by(double depth) const { return psi < -depth && psi > -depth - db && std::abs(xi) < 0.5 * db; }
+  // a has crossed the wall particle's row: behind it by less than `spacing`, within its footprint |ξ| < Δb
+  // (the dummy walls' guard).
+  bool crossed(double spacing) const { return psi < 0.0 && psi > -spacing && std::abs(xi) < db; }
 };
 
 // Particle a's sums over its pairs.
@@ -95,6 +98,14 @@ struct PairSums {
   double ax_caisson = 0;    // the part of ax that the caisson's wall particles exert [m/s²]
   bool leak = false;        // a is behind a wall
   bool fluid = false;       // a has a fluid neighbour within 2h (in the struct's padding: no larger)
+
+  // A wall particle's acceleration (fx, fz) of a; of_caisson: the wall particle is the caisson's and its
+  // share is recorded (ax_caisson).
+  void add_wall(double fx, double fz, bool of_caisson) {
+    ax += fx;
+    az += fz;
+    if (of_caisson) ax_caisson += fx;
+  }
 
   // Adds the sums of another part of a's pairs.
   void add(const PairSums& o) {

@@ -107,9 +107,7 @@ struct RepulsiveWall {
       const double vk2 = s.vx[j] * s.vx[j] + s.vz[j] * s.vz[j];
       const double eps_z = pressure_depth_factor(s.wall_eps_z[j], s.wall_eps_p[j], a.p, inv_rho_g_d);
       const double f = magnitude(psi, w.xi, w.db, a.c, eps_z, dvx * nx + dvz * nz, vk2);
-      sums.ax += f * nx;
-      sums.az += f * nz;
-      if (track_caisson && s.kind[j] == Kind::kCaisson) sums.ax_caisson += f * nx;
+      sums.add_wall(f * nx, f * nz, track_caisson && s.kind[j] == Kind::kCaisson);
       if (viscosity.nu0 > 0.0 && q.r2 < two_h * two_h) {
         // Laminar in form; a wall particle has mass ρ0·dx² and density ρ0.
         const double lam = viscosity.coefficient(s.m[j], kernel.f(std::sqrt(q.r2)), q.r2, a.rho, s.rho[j]);
